@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.15...3.30)
+project(orthowatch VERSION 0.1.0 LANGUAGES CXX)
+
+# Tests and benchmarks only when orthowatch is the top-level project and not being built as a
+# Python wheel by scikit-build-core.
+set(_ow_top_level OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR AND NOT SKBUILD)
+  set(_ow_top_level ON)
+endif()
+option(ORTHOWATCH_BUILD_TESTS "Build the C++ unit tests" ${_ow_top_level})
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# --- the header-only core (permissive licence, no dependencies) -----------------------------
+add_library(orthowatch INTERFACE)
+add_library(orthowatch::orthowatch ALIAS orthowatch)
+target_include_directories(orthowatch INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(orthowatch INTERFACE cxx_std_17)
+
+# --- the Python extension ---------------------------------------------------------------------
+if(SKBUILD)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG REQUIRED)
+  pybind11_add_module(_core MODULE bindings/module.cpp)
+  target_link_libraries(_core PRIVATE orthowatch::orthowatch)
+  target_compile_definitions(_core PRIVATE ORTHOWATCH_PY_VERSION="${SKBUILD_PROJECT_VERSION}")
+  install(TARGETS _core DESTINATION orthowatch)
+endif()
+
+# --- install + export so that find_package(orthowatch) works --------------------------------
+if(NOT SKBUILD)
+  install(TARGETS orthowatch EXPORT orthowatchTargets)
+  install(DIRECTORY cpp/include/orthowatch DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT orthowatchTargets NAMESPACE orthowatch::
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orthowatch)
+  configure_package_config_file(cmake/orthowatchConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/orthowatchConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orthowatch)
+  # Header-only: any architecture can use the package, so the version file is arch-independent.
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/orthowatchConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/orthowatchConfig.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/orthowatchConfigVersion.cmake
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orthowatch)
+endif()
+
+if(ORTHOWATCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(cpp/tests)
+endif()

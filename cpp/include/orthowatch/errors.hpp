@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+// orthowatch — error types. Every defect in the input gets a typed exception that names it and,
+// where one exists, the vertex index in the caller's input.
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace orthowatch {
+
+// Root of every error orthowatch throws.
+class error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// What is wrong with a polygon.
+enum class defect {
+  too_few_vertices,
+  non_finite,
+  not_axis_parallel,
+  spike,
+  self_intersection,
+  not_monotone,
+};
+
+inline const char* defect_name(defect d) {
+  switch (d) {
+    case defect::too_few_vertices: return "too_few_vertices";
+    case defect::non_finite: return "non_finite";
+    case defect::not_axis_parallel: return "not_axis_parallel";
+    case defect::spike: return "spike";
+    case defect::self_intersection: return "self_intersection";
+    case defect::not_monotone: return "not_monotone";
+  }
+  return "unknown";
+}
+
+// The input is not a simple orthogonal polygon (or not one the chosen algorithm accepts).
+class invalid_polygon_error : public error {
+ public:
+  static constexpr std::size_t no_vertex = std::numeric_limits<std::size_t>::max();
+
+  invalid_polygon_error(defect d, std::size_t vertex, const std::string& what)
+      : error(what), defect_(d), vertex_(vertex) {}
+
+  defect which() const noexcept { return defect_; }
+  // Index into the caller's input, or no_vertex when the defect has no single vertex.
+  std::size_t vertex() const noexcept { return vertex_; }
+
+ private:
+  defect defect_;
+  std::size_t vertex_;
+};
+
+// A simple orthogonal polygon that is not x-monotone.
+class not_monotone_error : public invalid_polygon_error {
+ public:
+  not_monotone_error(std::size_t vertex, const std::string& what)
+      : invalid_polygon_error(defect::not_monotone, vertex, what) {}
+};
+
+// The fixed variant's start point is not on the boundary of P (or is not finite).
+class invalid_start_error : public error {
+ public:
+  using error::error;
+};
+
+// An option that does not name a known visibility model or algorithm.
+class invalid_argument_error : public error {
+ public:
+  using error::error;
+};
+
+}  // namespace orthowatch

@@ -1,0 +1,224 @@
+// SPDX-License-Identifier: MIT
+// orthowatch — polygon input: normalisation and orthogonality (docs/definitions.md).
+//
+// A `ring` is the caller's vertex list after removing repeated consecutive vertices and collinear
+// middle vertices. When the input needs no change the ring is a view of the caller's memory (no
+// copy); otherwise it owns the normalised vertices and remembers each one's input index, so that
+// every later error can name the vertex the caller knows.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "errors.hpp"
+
+namespace orthowatch {
+
+struct point {
+  double x;
+  double y;
+};
+
+inline bool operator==(const point& a, const point& b) { return a.x == b.x && a.y == b.y; }
+inline bool operator!=(const point& a, const point& b) { return !(a == b); }
+
+namespace detail {
+
+inline std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+inline std::string format_point(point p) {
+  return "(" + format_number(p.x) + ", " + format_number(p.y) + ")";
+}
+
+// Orientation of the edge from a to b. `zero` is a repeated vertex, `diagonal` an error.
+enum class edge_kind { zero, horizontal, vertical, diagonal };
+
+inline edge_kind classify_edge(point a, point b) {
+  const bool same_x = a.x == b.x, same_y = a.y == b.y;
+  if (same_x && same_y) return edge_kind::zero;
+  if (same_y) return edge_kind::horizontal;
+  if (same_x) return edge_kind::vertical;
+  return edge_kind::diagonal;
+}
+
+// Sign of the step from a to b along its axis (+1 or -1); a != b, edge axis-parallel.
+inline int step_sign(point a, point b) {
+  return (a.x < b.x || a.y < b.y) ? 1 : -1;
+}
+
+}  // namespace detail
+
+// A normalised orthogonal ring: at least 4 vertices, no repeated consecutive vertices, edges
+// alternately horizontal and vertical (so no collinear middle vertex).
+class ring {
+ public:
+  ring() = default;
+  ring(ring&&) noexcept = default;  // moving a std::vector keeps its buffer, so xy_ stays valid
+  ring& operator=(ring&&) noexcept = default;
+  ring(const ring&) = delete;
+  ring& operator=(const ring&) = delete;
+
+  std::size_t size() const noexcept { return size_; }
+  point operator[](std::size_t i) const noexcept { return {xy_[2 * i], xy_[2 * i + 1]}; }
+  point at_cyclic(std::size_t i) const noexcept { return (*this)[i % size_]; }
+  // Index in the caller's input of normalised vertex i.
+  std::size_t input_index(std::size_t i) const noexcept {
+    return input_index_.empty() ? i : input_index_[i];
+  }
+  bool is_view() const noexcept { return owned_.empty(); }
+
+  // Normalises `n` interleaved (x, y) pairs. Throws invalid_polygon_error for fewer than 4
+  // vertices, non-finite coordinates, diagonal edges and zero-width spikes.
+  static ring from_xy(const double* xy, std::size_t n);
+
+ private:
+  const double* xy_ = nullptr;
+  std::size_t size_ = 0;
+  std::vector<double> owned_;
+  std::vector<std::size_t> input_index_;
+};
+
+namespace detail {
+
+inline invalid_polygon_error too_few(std::size_t count, bool after_normalisation) {
+  return invalid_polygon_error(
+      defect::too_few_vertices, invalid_polygon_error::no_vertex,
+      "polygon has " + std::to_string(count) +
+          (after_normalisation ? " distinct non-collinear vertices" : " vertices") +
+          "; an orthogonal polygon needs at least 4");
+}
+
+// One pass over the raw input: rejects non-finite coordinates and diagonal edges, and tells
+// whether the input already is a normalised ring (so it can be used in place).
+inline bool check_raw_input(const double* xy, std::size_t n) {
+  auto at = [xy](std::size_t i) { return point{xy[2 * i], xy[2 * i + 1]}; };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(xy[2 * i]) || !std::isfinite(xy[2 * i + 1]))
+      throw invalid_polygon_error(defect::non_finite, i,
+                                  "vertex " + std::to_string(i) + " has a non-finite coordinate");
+  }
+  bool already_normal = true;
+  edge_kind prev = classify_edge(at(n - 1), at(0));
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = i + 1 == n ? 0 : i + 1;
+    const edge_kind k = classify_edge(at(i), at(j));
+    if (k == edge_kind::diagonal)
+      throw invalid_polygon_error(
+          defect::not_axis_parallel, i,
+          "edge from vertex " + std::to_string(i) + " " + format_point(at(i)) + " to vertex " +
+              std::to_string(j) + " " + format_point(at(j)) + " is not axis-parallel");
+    if (k == edge_kind::zero || k == prev) already_normal = false;
+    prev = k;
+  }
+  return already_normal;
+}
+
+inline invalid_polygon_error spike_at(std::size_t input_vertex, point p) {
+  return invalid_polygon_error(defect::spike, input_vertex,
+                               "boundary turns back on itself at vertex " +
+                                   std::to_string(input_vertex) + " " + format_point(p) +
+                                   " (a zero-width spike)");
+}
+
+// Removes repeated consecutive vertices and straight-through collinear vertices with a stack,
+// then repairs the seam between the last and the first kept vertex.
+inline void normalise_into(const double* xy, std::size_t n, std::vector<point>& pts,
+                           std::vector<std::size_t>& index) {
+  auto push = [&](point p, std::size_t input_i) {
+    if (!pts.empty() && pts.back() == p) return;  // repeated consecutive vertex
+    while (pts.size() >= 2) {
+      const point a = pts[pts.size() - 2], b = pts.back();
+      const edge_kind k1 = classify_edge(a, b), k2 = classify_edge(b, p);
+      if (k1 != k2) break;
+      if (step_sign(a, b) != step_sign(b, p)) throw spike_at(index.back(), b);
+      pts.pop_back();  // b is a collinear middle vertex
+      index.pop_back();
+    }
+    if (!pts.empty() && pts.back() == p) return;
+    pts.push_back(p);
+    index.push_back(input_i);
+  };
+  for (std::size_t i = 0; i < n; ++i) push({xy[2 * i], xy[2 * i + 1]}, i);
+  // Seam: the ring closes from pts.back() to pts.front(); remove vertices there until stable.
+  bool changed = true;
+  while (changed && pts.size() >= 3) {
+    changed = false;
+    if (pts.back() == pts.front()) {
+      pts.pop_back();
+      index.pop_back();
+      changed = true;
+      continue;
+    }
+    const std::size_t m = pts.size();
+    // Middle vertex = last: neighbours pts[m-2], pts[0].
+    if (classify_edge(pts[m - 2], pts[m - 1]) == classify_edge(pts[m - 1], pts[0])) {
+      if (step_sign(pts[m - 2], pts[m - 1]) != step_sign(pts[m - 1], pts[0]))
+        throw spike_at(index[m - 1], pts[m - 1]);
+      pts.pop_back();
+      index.pop_back();
+      changed = true;
+      continue;
+    }
+    // Middle vertex = first: neighbours pts[m-1], pts[1].
+    if (classify_edge(pts[m - 1], pts[0]) == classify_edge(pts[0], pts[1])) {
+      if (step_sign(pts[m - 1], pts[0]) != step_sign(pts[0], pts[1]))
+        throw spike_at(index[0], pts[0]);
+      pts.erase(pts.begin());
+      index.erase(index.begin());
+      changed = true;
+    }
+  }
+}
+
+}  // namespace detail
+
+inline ring ring::from_xy(const double* xy, std::size_t n) {
+  if (n < 4) throw detail::too_few(n, false);
+  ring r;
+  if (detail::check_raw_input(xy, n)) {
+    r.xy_ = xy;
+    r.size_ = n;
+    return r;
+  }
+  std::vector<point> pts;
+  pts.reserve(n);
+  detail::normalise_into(xy, n, pts, r.input_index_);
+  if (pts.size() < 4) throw detail::too_few(pts.size(), true);
+  r.owned_.resize(2 * pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    r.owned_[2 * i] = pts[i].x;
+    r.owned_[2 * i + 1] = pts[i].y;
+  }
+  r.xy_ = r.owned_.data();
+  r.size_ = pts.size();
+  return r;
+}
+
+}  // namespace orthowatch
+
+namespace orthowatch {
+
+// True when p lies on the boundary of the ring (exact comparisons only).
+inline bool on_boundary(const ring& r, point p) {
+  const std::size_t n = r.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const point a = r[i], b = r.at_cyclic(i + 1);
+    if (a.y == b.y) {
+      if (p.y == a.y && std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x)) return true;
+    } else if (p.x == a.x && std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace orthowatch

@@ -1,0 +1,42 @@
+"""orthowatch: watchman routes with few bends in orthogonal polygons.
+
+>>> import orthowatch
+>>> r = orthowatch.solve([(0, 0), (3, 0), (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)])
+>>> r.points.tolist(), r.bends
+([[1.0, 1.0], [2.0, 1.0]], 0)
+
+Terms (polygon, visibility models "rect" and "axis", route, bends, covers) are defined in
+docs/definitions.md.
+"""
+
+from __future__ import annotations
+
+from . import reference
+from ._api import ALGORITHMS, VISIBILITY_MODELS, Route, as_vertex_array, solve
+from ._core import version as _core_version
+from ._errors import (
+    InvalidArgumentError,
+    InvalidPolygonError,
+    InvalidStartError,
+    NotMonotoneError,
+    OrthowatchError,
+)
+from ._generate import generate
+
+__version__ = "0.1.0"
+assert __version__ == _core_version, "the compiled core and the Python layer disagree on version"
+
+__all__ = [
+    "ALGORITHMS",
+    "VISIBILITY_MODELS",
+    "InvalidArgumentError",
+    "InvalidPolygonError",
+    "InvalidStartError",
+    "NotMonotoneError",
+    "OrthowatchError",
+    "Route",
+    "as_vertex_array",
+    "generate",
+    "reference",
+    "solve",
+]

@@ -1,0 +1,21 @@
+"""Type stubs for the compiled module orthowatch._core."""
+
+from typing import Optional, Tuple
+
+import numpy as np
+import numpy.typing as npt
+
+version: str
+
+def solve(
+    vertices: npt.NDArray[np.float64],
+    visibility: str,
+    algorithm: str,
+    start: Optional[Tuple[float, float]] = None,
+) -> Tuple[npt.NDArray[np.float64], int, float]: ...
+def solve_timed(
+    vertices: npt.NDArray[np.float64],
+    visibility: str,
+    algorithm: str,
+    start: Optional[Tuple[float, float]] = None,
+) -> Tuple[npt.NDArray[np.float64], int, float, float]: ...

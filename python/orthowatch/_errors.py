@@ -1,0 +1,44 @@
+"""Exception classes of orthowatch, all rooted at :class:`OrthowatchError`."""
+
+from __future__ import annotations
+
+from typing import Optional
+
+
+class OrthowatchError(Exception):
+    """Root of every error orthowatch raises."""
+
+
+class InvalidPolygonError(OrthowatchError, ValueError):
+    """The input is not a simple orthogonal polygon (or not one the algorithm accepts).
+
+    ``defect`` names what is wrong (``"self_intersection"``, ``"not_axis_parallel"``, ...) and
+    ``vertex`` is the index of the offending vertex in the caller's input (None when no single
+    vertex is to blame).
+    """
+
+    defect: Optional[str] = None
+    vertex: Optional[int] = None
+
+
+class NotMonotoneError(InvalidPolygonError):
+    """A simple orthogonal polygon that is not x-monotone."""
+
+    defect = "not_monotone"
+
+
+class InvalidStartError(OrthowatchError, ValueError):
+    """The fixed variant's start point is not a finite point on the boundary of P."""
+
+
+class InvalidArgumentError(OrthowatchError, ValueError):
+    """An option or argument that orthowatch cannot use (unknown model, wrong array shape...)."""
+
+
+__all__ = [
+    "OrthowatchError",
+    "InvalidPolygonError",
+    "NotMonotoneError",
+    "InvalidStartError",
+    "InvalidArgumentError",
+]

@@ -1,0 +1,103 @@
+"""The ``orthowatch`` command line.
+
+    orthowatch solve FILE [--visibility rect|axis] [--algorithm paper] [--start X Y] [--json]
+
+FILE is JSON ``{"vertices": [[x, y], ...]}`` or a GeoJSON Polygon / Feature; ``-`` reads stdin.
+Bad input prints one line on stderr and exits with status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import Any, List, NoReturn, Optional, Sequence
+
+from . import __version__
+from ._api import ALGORITHMS, VISIBILITY_MODELS, Route, solve
+from ._errors import OrthowatchError
+
+EXIT_BAD_INPUT = 2
+
+
+class _InputError(Exception):
+    """Anything wrong with what the user gave us; reported in one line."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:  # one line instead of usage + message
+        raise _InputError(message)
+
+
+def _build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="orthowatch", description="Watchman routes in orthogonal polygons.")
+    parser.add_argument("--version", action="version", version=f"orthowatch {__version__}")
+    commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    solve_cmd = commands.add_parser("solve", help="compute a covering route")
+    solve_cmd.add_argument("file", help="polygon JSON or GeoJSON file, '-' for stdin")
+    solve_cmd.add_argument("--visibility", choices=VISIBILITY_MODELS, default="rect")
+    solve_cmd.add_argument("--algorithm", choices=ALGORITHMS, default="paper")
+    solve_cmd.add_argument("--start", nargs=2, type=float, metavar=("X", "Y"))
+    solve_cmd.add_argument("--json", action="store_true", help="print one JSON object")
+    return parser
+
+
+def _read_json(path: str) -> Any:
+    try:
+        text = sys.stdin.read() if path == "-" else open(path, encoding="utf-8").read()
+    except OSError as exc:
+        raise _InputError(f"cannot read {path}: {exc.strerror or exc}") from None
+    except UnicodeDecodeError:
+        raise _InputError(f"cannot read {path}: not UTF-8 text") from None
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise _InputError(f"{path} is not valid JSON: {exc}") from None
+
+
+def _number(v: float) -> Any:
+    """Integral floats print as integers, everything else as the shortest round-trip float."""
+    return int(v) if float(v).is_integer() and abs(v) < 2**53 else float(v)
+
+
+def _route_json(route: Route) -> dict:
+    return {
+        "route": [[_number(x), _number(y)] for x, y in route.points],
+        "bends": route.bends,
+        "length": _number(route.length),
+        "visibility": route.visibility,
+        "algorithm": route.algorithm,
+    }
+
+
+def _route_summary(route: Route) -> str:
+    pts = " -> ".join(f"({_number(x)}, {_number(y)})" for x, y in route.points)
+    return (
+        f"route ({route.visibility} visibility, {route.algorithm} algorithm): "
+        f"{route.bends} bends, length {_number(route.length)}\n  {pts}"
+    )
+
+
+def _run_solve(args: argparse.Namespace) -> None:
+    data = _read_json(args.file)
+    if not isinstance(data, dict):
+        raise _InputError(f"{args.file}: expected a JSON object with 'vertices' or GeoJSON")
+    route = solve(data, visibility=args.visibility, algorithm=args.algorithm, start=args.start)
+    print(json.dumps(_route_json(route)) if args.json else _route_summary(route))
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    parser = _build_parser()
+    try:
+        args = parser.parse_args(list(argv) if argv is not None else None)
+        _run_solve(args)
+    except (_InputError, OrthowatchError) as exc:
+        message = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        print(f"orthowatch: error: {message}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    return 0
+
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -52,17 +52,7 @@ struct solve_options {
 
 // Solves for `n` vertices given as interleaved x, y doubles. The memory is only read.
 inline route solve(const double* xy, std::size_t n, const solve_options& options = {}) {
-  const ring r = ring::from_xy(xy, n);
-  const slabs s = decompose_x_monotone(r);
-  if (options.start) {
-    const point p = *options.start;
-    if (!std::isfinite(p.x) || !std::isfinite(p.y))
-      throw invalid_start_error("start point has a non-finite coordinate");
-    if (!on_boundary(r, p))
-      throw invalid_start_error("start point " + detail::format_point(p) +
-                                " is not on the boundary of the polygon");
-  }
-  return paper_route(s, options.model, options.start);
+  return paper_route(ring::from_xy(xy, n), options.model, options.start);
 }
 
 // Solves for any container of points with x and y accessible as p[0], p[1] (std::array, ...).

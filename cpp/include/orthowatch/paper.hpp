@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -17,29 +18,73 @@ namespace detail {
 
 // A balanced sub-polygon: consecutive slabs whose closed intervals share the corridor [low, high].
 struct balanced_group {
-  std::size_t first_slab, last_slab;
-  double low;   // m_g, the highest lower edge
-  double high;  // M_g, the lowest upper edge
+  double x_start, x_end;  // X_g^start, X_g^end
+  double low;             // m_g, the highest lower edge
+  double high;            // M_g, the lowest upper edge
 };
 
-// Algorithm 1 with line 3 read as intended: a group ends when the next slab's closed interval does
-// not meet the running corridor.
-inline std::vector<balanced_group> balanced_groups(const slabs& s) {
-  std::vector<balanced_group> groups;
-  balanced_group g{0, 0, s.lo[0], s.hi[0]};
-  for (std::size_t t = 1; t < s.size(); ++t) {
-    if (s.hi[t] < g.low || s.lo[t] > g.high) {
-      groups.push_back(g);
-      g = {t, t, s.lo[t], s.hi[t]};
-      continue;
+// One left-to-right pass over the slabs collecting everything the paper's method needs: the
+// balanced groups (Algorithm 1) and the two trimming cuts (Algorithm 2 under "rect").
+//
+// Whether a slab opens a new group or moves the right cut is data-dependent and close to random,
+// so the per-slab work is written as selections, not branches: the current group is always
+// written to the slot at `closed_` and that count advances only when a new group opens.
+class paper_scan {
+ public:
+  // Slots are left uninitialised (balanced_group is trivial): only the used ones are touched.
+  explicit paper_scan(std::size_t max_slabs) : slots_(new balanced_group[max_slabs + 1]) {}
+
+  void operator()(double x_left, double x_right, double lo, double hi) {
+    if (!started_) {
+      start(x_left, x_right, lo, hi);
+      return;
     }
-    g.last_slab = t;
-    g.low = std::max(g.low, s.lo[t]);
-    g.high = std::min(g.high, s.hi[t]);
+    // Left cut: the first slab t with hi_t >= hi_{t+1} or lo_t <= lo_{t+1} (its upper edge a local
+    // maximum or its lower edge a local minimum); a = x_{t+1}, the left end of this slab.
+    if (!left_cut_found_ && ((prev_hi_ >= hi) | (prev_lo_ <= lo))) {
+      left_cut_found_ = true;
+      left_cut_ = x_left;
+    }
+    // Right cut: the last slab t with hi_t >= hi_{t-1} or lo_t <= lo_{t-1}; b = x_t.
+    right_cut_ = ((hi >= prev_hi_) | (lo <= prev_lo_)) ? x_left : right_cut_;
+    // Algorithm 1, line 3 read as intended: a slab whose closed interval misses the corridor
+    // starts a new group.
+    const bool opens = (hi < current_.low) | (lo > current_.high);
+    slots_[closed_] = current_;
+    closed_ += opens;
+    const double low = current_.low > lo ? current_.low : lo;
+    const double high = current_.high < hi ? current_.high : hi;
+    current_.x_start = opens ? x_left : current_.x_start;
+    current_.x_end = x_right;
+    current_.low = opens ? lo : low;
+    current_.high = opens ? hi : high;
+    prev_lo_ = lo;
+    prev_hi_ = hi;
   }
-  groups.push_back(g);
-  return groups;
-}
+
+  // Closes the scan; returns the groups, and the cuts a and b through the arguments.
+  std::vector<balanced_group> finish(double& left_cut, double& right_cut) {
+    slots_[closed_] = current_;
+    left_cut = left_cut_found_ ? left_cut_ : current_.x_end;  // t = m - 1: a = x_m
+    right_cut = right_cut_;
+    return std::vector<balanced_group>(slots_.get(), slots_.get() + closed_ + 1);
+  }
+
+ private:
+  void start(double x_left, double x_right, double lo, double hi) {
+    started_ = true;
+    current_ = {x_left, x_right, lo, hi};
+    right_cut_ = x_left;  // t = 0: b = x_0
+    prev_lo_ = lo;
+    prev_hi_ = hi;
+  }
+
+  std::unique_ptr<balanced_group[]> slots_;  // the first closed_ are finished groups
+  std::size_t closed_ = 0;
+  balanced_group current_{};
+  bool started_ = false, left_cut_found_ = false;
+  double left_cut_ = 0, right_cut_ = 0, prev_lo_ = 0, prev_hi_ = 0;
+};
 
 // Algorithm 3: align heights minimising the total connector length.
 inline std::vector<double> align_heights(const std::vector<balanced_group>& g) {
@@ -61,14 +106,13 @@ inline std::vector<double> align_heights(const std::vector<balanced_group>& g) {
 // The untrimmed path Pi and the arithmetic of positions along it.
 class align_path {
  public:
-  align_path(const slabs& s, const std::vector<balanced_group>& groups,
-             const std::vector<double>& y) {
+  align_path(const std::vector<balanced_group>& groups, const std::vector<double>& y) {
     pts_.reserve(2 * groups.size());
     ends_.reserve(groups.size());
     for (std::size_t g = 0; g < groups.size(); ++g) {
-      pts_.push_back({s.x[groups[g].first_slab], y[g]});
-      pts_.push_back({s.x[groups[g].last_slab + 1], y[g]});
-      ends_.push_back(s.x[groups[g].last_slab + 1]);
+      pts_.push_back({groups[g].x_start, y[g]});
+      pts_.push_back({groups[g].x_end, y[g]});
+      ends_.push_back(groups[g].x_end);
     }
   }
 
@@ -137,26 +181,10 @@ struct trimmed_stretch {
   align_path::position from, to;
 };
 
-// Algorithm 2 under "rect": the first slab from the left (right) whose upper edge is a local
-// maximum or whose lower edge is a local minimum.
-inline std::size_t left_extremal_slab(const slabs& s) {
-  const std::size_t m = s.size();
-  for (std::size_t t = 0; t + 1 < m; ++t)
-    if (s.hi[t] >= s.hi[t + 1] || s.lo[t] <= s.lo[t + 1]) return t;
-  return m - 1;
-}
-
-inline std::size_t right_extremal_slab(const slabs& s) {
-  for (std::size_t t = s.size() - 1; t > 0; --t)
-    if (s.hi[t] >= s.hi[t - 1] || s.lo[t] <= s.lo[t - 1]) return t;
-  return 0;
-}
-
-inline trimmed_stretch trim(const slabs& s, const align_path& pi, visibility vis) {
+// Algorithm 2, corrected (section 5 of docs/paper-algorithm.md). a and b are the paper's cuts.
+inline trimmed_stretch trim(const align_path& pi, visibility vis, double a, double b) {
   if (vis == visibility::axis) return {pi.first(), pi.last()};  // no sound cut exists in general
   const std::size_t k = pi.groups();
-  const double a = s.x[left_extremal_slab(s) + 1];
-  const double b = s.x[right_extremal_slab(s)];
   if (k == 1) {
     if (a <= b) return {pi.on_align(0, a), pi.on_align(0, b)};
     const auto p = pi.on_align(0, b);  // the funnels overlap in one slab: one point sees P
@@ -200,14 +228,35 @@ inline route fixed_route(const align_path& pi, const trimmed_stretch& t, point s
 
 }  // namespace detail
 
-// The paper's route for the x-monotone polygon with slabs `s`. `start`, if given, must lie on the
-// boundary of P (checked by the caller).
+namespace detail {
+
+inline route paper_route_from_scan(paper_scan& scan, visibility vis,
+                                   const std::optional<point>& start) {
+  double a, b;
+  const std::vector<balanced_group> groups = scan.finish(a, b);
+  const align_path pi(groups, align_heights(groups));
+  const trimmed_stretch t = trim(pi, vis, a, b);
+  if (start) return fixed_route(pi, t, *start);
+  return normalised_route(pi.forward(t.from, t.to));
+}
+
+}  // namespace detail
+
+// The paper's route for a validated x-monotone polygon given by its slabs. `start`, if given, must
+// lie on the boundary of P (the caller checks).
 inline route paper_route(const slabs& s, visibility vis, const std::optional<point>& start = {}) {
-  const auto groups = detail::balanced_groups(s);
-  const detail::align_path pi(s, groups, detail::align_heights(groups));
-  const detail::trimmed_stretch t = detail::trim(s, pi, vis);
-  if (start) return detail::fixed_route(pi, t, *start);
-  return detail::normalised_route(pi.forward(t.from, t.to));
+  detail::paper_scan scan(s.size());
+  for (std::size_t t = 0; t < s.size(); ++t) scan(s.x[t], s.x[t + 1], s.lo[t], s.hi[t]);
+  return detail::paper_route_from_scan(scan, vis, start);
+}
+
+// The paper's route straight from a ring: validation, slabs and the scan in one pass, no slab
+// arrays. Throws like decompose_x_monotone, then invalid_start_error for a bad start.
+inline route paper_route(const ring& r, visibility vis, const std::optional<point>& start = {}) {
+  detail::paper_scan scan(r.size() / 2);  // a ring of n vertices has at most n/2 - 1 slabs
+  for_each_slab(r, scan);
+  if (start) check_start(r, *start);
+  return detail::paper_route_from_scan(scan, vis, start);
 }
 
 }  // namespace orthowatch

@@ -11,6 +11,9 @@
 #include <cstddef>
 #include <algorithm>
 #include <cstdio>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <string>
 #include <utility>
 #include <vector>
@@ -70,11 +73,15 @@ class ring {
   std::size_t size() const noexcept { return size_; }
   point operator[](std::size_t i) const noexcept { return {xy_[2 * i], xy_[2 * i + 1]}; }
   point at_cyclic(std::size_t i) const noexcept { return (*this)[i % size_]; }
+  const double* interleaved() const noexcept { return xy_; }  // x0, y0, x1, y1, ...
   // Index in the caller's input of normalised vertex i.
   std::size_t input_index(std::size_t i) const noexcept {
     return input_index_.empty() ? i : input_index_[i];
   }
   bool is_view() const noexcept { return owned_.empty(); }
+  // The first vertex with the smallest x, and the largest x.
+  std::size_t leftmost_vertex() const noexcept { return leftmost_; }
+  double max_x() const noexcept { return max_x_; }
 
   // Normalises `n` interleaved (x, y) pairs. Throws invalid_polygon_error for fewer than 4
   // vertices, non-finite coordinates, diagonal edges and zero-width spikes.
@@ -85,6 +92,11 @@ class ring {
   std::size_t size_ = 0;
   std::vector<double> owned_;
   std::vector<std::size_t> input_index_;
+  std::size_t leftmost_ = 0;
+  double max_x_ = 0;
+
+  void find_extremes();
+  void set_extremes(double min_x, double max_x);
 };
 
 namespace detail {
@@ -97,9 +109,9 @@ inline invalid_polygon_error too_few(std::size_t count, bool after_normalisation
           "; an orthogonal polygon needs at least 4");
 }
 
-// One pass over the raw input: rejects non-finite coordinates and diagonal edges, and tells
-// whether the input already is a normalised ring (so it can be used in place).
-inline bool check_raw_input(const double* xy, std::size_t n) {
+// Detailed pass over the raw input: throws for non-finite coordinates and diagonal edges (naming
+// the first offending vertex) and tells whether the input already is a normalised ring.
+inline bool check_raw_input_detailed(const double* xy, std::size_t n) {
   auto at = [xy](std::size_t i) { return point{xy[2 * i], xy[2 * i + 1]}; };
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(xy[2 * i]) || !std::isfinite(xy[2 * i + 1]))
@@ -120,6 +132,72 @@ inline bool check_raw_input(const double* xy, std::size_t n) {
     prev = k;
   }
   return already_normal;
+}
+
+// The common case in one branch-free pass: every coordinate finite and every edge non-zero,
+// axis-parallel and of the other orientation than the previous one. Anything else goes to the
+// detailed pass, which names the defect. The same pass finds the smallest and largest x.
+//
+// In the interleaved array a = x0 y0 x1 y1 ..., a clean ring whose edge 0 is horizontal has
+// a[k] == a[k+2] exactly for k = 1, 2 (mod 4) (y0 == y1, x1 == x2, ...) and a[k] != a[k+2] for
+// k = 0, 3 (mod 4); with edge 0 vertical the pattern is the opposite.
+struct clean_scan {
+  bool clean;
+  double min_x, max_x;
+};
+
+inline bool finite_difference_zero(double v) { return v - v == 0.0; }  // false for inf and NaN
+
+// Edges n-2 and n-1 close the ring; edge n-2 has the orientation of edge 0 (n even).
+inline bool closing_edges_clean(const double* a, std::size_t n, bool first_horizontal) {
+  const std::size_t len = 2 * n;
+  const double xa = a[len - 4], ya = a[len - 3], xb = a[len - 2], yb = a[len - 1];
+  return finite_difference_zero(xa) & finite_difference_zero(ya) & finite_difference_zero(xb) &
+         finite_difference_zero(yb) & ((ya == yb) == first_horizontal) &
+         ((xa == xb) != first_horizontal) & ((yb == a[1]) != first_horizontal) &
+         ((xb == a[0]) == first_horizontal);
+}
+
+inline clean_scan scan_clean_ring(const double* a, std::size_t n) {
+  if (n % 2 != 0) return {false, 0, 0};  // alternating edges come in pairs
+  const bool fh = a[1] == a[3];
+  const std::size_t len = 2 * n;
+  std::size_t k = 0;
+#if defined(__SSE2__)
+  // Two vertices per step: lanes (a[k], a[k+1]) against (a[k+2], a[k+3]) and (a[k+4], a[k+5]).
+  const int expect_ab = fh ? 2 : 1, expect_bc = fh ? 1 : 2;
+  int bad = 0;
+  __m128d lo = _mm_set1_pd(a[0]), hi = lo;
+  const __m128d zero = _mm_setzero_pd();
+  for (; k + 5 < len; k += 4) {
+    const __m128d A = _mm_loadu_pd(a + k), B = _mm_loadu_pd(a + k + 2), C = _mm_loadu_pd(a + k + 4);
+    const int ab = _mm_movemask_pd(_mm_cmpeq_pd(A, B)), bc = _mm_movemask_pd(_mm_cmpeq_pd(B, C));
+    const int fa = _mm_movemask_pd(_mm_cmpeq_pd(_mm_sub_pd(A, A), zero));
+    const int fb = _mm_movemask_pd(_mm_cmpeq_pd(_mm_sub_pd(B, B), zero));
+    bad |= (ab ^ expect_ab) | (bc ^ expect_bc) | (fa ^ 3) | (fb ^ 3);
+    lo = _mm_min_pd(lo, _mm_min_pd(A, B));
+    hi = _mm_max_pd(hi, _mm_max_pd(A, B));
+  }
+  double min_x = _mm_cvtsd_f64(lo), max_x = _mm_cvtsd_f64(hi);  // lane 0 holds the x values
+  bool ok = bad == 0;
+#else
+  bool ok = true;
+  double min_x = a[0], max_x = a[0];
+  for (; k + 5 < len; k += 4) {
+    ok &= finite_difference_zero(a[k]) & finite_difference_zero(a[k + 1]) &
+          finite_difference_zero(a[k + 2]) & finite_difference_zero(a[k + 3]) &
+          ((a[k + 1] == a[k + 3]) == fh) & ((a[k + 2] == a[k + 4]) == fh) &
+          ((a[k] == a[k + 2]) != fh) & ((a[k + 3] == a[k + 5]) != fh);
+    min_x = std::min(min_x, std::min(a[k], a[k + 2]));
+    max_x = std::max(max_x, std::max(a[k], a[k + 2]));
+  }
+#endif
+  for (; k < len; k += 2) {  // the last two vertices
+    min_x = std::min(min_x, a[k]);
+    max_x = std::max(max_x, a[k]);
+  }
+  ok &= closing_edges_clean(a, n, fh);
+  return {ok, min_x, max_x};
 }
 
 inline invalid_polygon_error spike_at(std::size_t input_vertex, point p) {
@@ -184,9 +262,17 @@ inline void normalise_into(const double* xy, std::size_t n, std::vector<point>& 
 inline ring ring::from_xy(const double* xy, std::size_t n) {
   if (n < 4) throw detail::too_few(n, false);
   ring r;
-  if (detail::check_raw_input(xy, n)) {
+  const detail::clean_scan scan = detail::scan_clean_ring(xy, n);
+  if (scan.clean) {
     r.xy_ = xy;
     r.size_ = n;
+    r.set_extremes(scan.min_x, scan.max_x);
+    return r;
+  }
+  if (detail::check_raw_input_detailed(xy, n)) {
+    r.xy_ = xy;
+    r.size_ = n;
+    r.find_extremes();
     return r;
   }
   std::vector<point> pts;
@@ -200,7 +286,30 @@ inline ring ring::from_xy(const double* xy, std::size_t n) {
   }
   r.xy_ = r.owned_.data();
   r.size_ = pts.size();
+  r.find_extremes();
   return r;
+}
+
+inline void ring::set_extremes(double min_x, double max_x) {
+  std::size_t first = 0;
+  while (xy_[2 * first] != min_x) ++first;
+  leftmost_ = first;
+  max_x_ = max_x;
+}
+
+inline void ring::find_extremes() {
+  double min_x = xy_[0], max_x = xy_[0];
+  std::size_t first = 0;
+  for (std::size_t i = 1; i < size_; ++i) {
+    const double x = xy_[2 * i];
+    if (x < min_x) {
+      min_x = x;
+      first = i;
+    }
+    max_x = x > max_x ? x : max_x;
+  }
+  leftmost_ = first;
+  max_x_ = max_x;
 }
 
 }  // namespace orthowatch
@@ -219,6 +328,15 @@ inline bool on_boundary(const ring& r, point p) {
     }
   }
   return false;
+}
+
+// Throws invalid_start_error unless p is a finite point on the boundary of the ring.
+inline void check_start(const ring& r, point p) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y))
+    throw invalid_start_error("start point has a non-finite coordinate");
+  if (!on_boundary(r, p))
+    throw invalid_start_error("start point " + detail::format_point(p) +
+                              " is not on the boundary of the polygon");
 }
 
 }  // namespace orthowatch

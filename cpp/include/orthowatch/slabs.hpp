@@ -5,10 +5,10 @@
 // is the rectangle [x_t, x_{t+1}] x [lo_t, hi_t] between the lower and the upper boundary chain.
 // These are the rectangles of the vertical decomposition (the paper's R_1..R_m).
 //
-// Validation is one O(n) walk: find the leftmost and rightmost vertical edges, walk the upper and
-// the lower chain between them (each must move right on every horizontal edge) and merge them by x,
-// requiring the upper chain strictly above the lower one at every x in between. That is exactly
-// "simple and x-monotone". Only when it fails do we pay O(n log n) to tell a self-intersection from a
+// Validation is one O(n) walk: from the leftmost vertical edge, walk the upper and the lower chain
+// (each must move right on every horizontal edge) and merge them by x, requiring the upper chain
+// strictly above the lower one at every x in between and both to end on one vertical edge at the
+// largest x. That is exactly "simple and x-monotone". Only when it fails do we pay O(n log n) to tell a self-intersection from a
 // simple polygon that is not x-monotone.
 #pragma once
 
@@ -40,91 +40,112 @@ namespace detail {
                                   std::to_string(v) + " " + format_point(r[vertex]) + ")");
 }
 
-// The leftmost vertical edge (as the index of its first vertex), after checking that the extreme
-// x-coordinates each carry exactly one vertical edge.
-inline std::size_t leftmost_edge(const ring& r, double& xmin, double& xmax) {
-  const std::size_t n = r.size();
-  xmin = r[0].x;
-  xmax = r[0].x;
-  for (std::size_t i = 1; i < n; ++i) {
-    const double x = r[i].x;
-    if (x < xmin) xmin = x;
-    if (x > xmax) xmax = x;
-  }
-  std::size_t count_min = 0, count_max = 0, first = n;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double x = r[i].x;
-    if (x == xmin) {
-      if (++count_min > 2)
-        reject_not_monotone(r, i, "the vertical line at the leftmost x meets P more than once");
-      if (first == n) first = i;
-    }
-    if (x == xmax && ++count_max > 2)
-      reject_not_monotone(r, i, "the vertical line at the rightmost x meets P more than once");
-  }
-  // Vertices at xmin come in pairs joined by a vertical edge, so exactly two are adjacent.
+// The leftmost vertical edge, as the index of its first vertex. The ring's first vertex with the
+// smallest x has its vertical neighbour at the same x; if more vertices lie on that line the chain
+// walk finds a chain turning back to the left.
+inline std::size_t leftmost_edge(const ring& r) {
+  const std::size_t n = r.size(), first = r.leftmost_vertex();
+  const double xmin = r[first].x;
   return (first == 0 && r[n - 1].x == xmin) ? n - 1 : first;
 }
 
-// A cursor on one boundary chain, standing at the left end of a horizontal edge.
-struct chain_cursor {
-  const ring* r;
-  std::size_t at;  // vertex index of the edge's left end
-  int step;        // +1 or -1 along the ring
-  double height() const { return (*r)[at].y; }
-  std::size_t next(std::size_t i) const {
-    const std::size_t n = r->size();
-    return step > 0 ? (i + 1 == n ? 0 : i + 1) : (i == 0 ? n - 1 : i - 1);
+// One boundary chain walked from the leftmost edge, standing at the left end of a horizontal
+// edge. The walk direction along the ring is a template parameter, so a step is one conditional
+// wrap.
+template <bool Forward>
+struct chain_walk {
+  const double* xy;
+  std::size_t n;
+  std::size_t at;  // vertex index of the current horizontal edge's left end
+
+  std::size_t step(std::size_t i) const {
+    if constexpr (Forward) return i + 1 == n ? 0 : i + 1;
+    else return i == 0 ? n - 1 : i - 1;
   }
-  double end_x() const { return (*r)[next(at)].x; }
+  std::size_t step2(std::size_t i) const {
+    if constexpr (Forward) return i + 2 >= n ? i + 2 - n : i + 2;
+    else return i >= 2 ? i - 2 : i + n - 2;
+  }
+  double x(std::size_t i) const { return xy[2 * i]; }
+  double y(std::size_t i) const { return xy[2 * i + 1]; }
 };
 
-// Moves the cursor over the vertical edge at its edge's right end to the next horizontal edge.
-inline void advance(chain_cursor& c, const char* chain_name) {
-  const std::size_t corner = c.next(c.at);
-  c.at = c.next(corner);
-  const std::size_t end = c.next(c.at);
-  if (!((*c.r)[end].x > (*c.r)[c.at].x))
-    reject_not_monotone(*c.r, end,
-                        std::string("the ") + chain_name + " boundary chain turns back to the left");
+// The merge of the two chains by x (see for_each_slab). Which chain steps next is data-dependent
+// and unpredictable, so both candidate steps are computed and selected without branches.
+template <class Up, class Low, class Visit>
+void merge_chains(const ring& r, Up up, Low low, Visit& visit) {
+  const double xmax = r.max_x();
+  double x = r[up.at].x;
+  double uh = up.y(up.at), lh = low.y(low.at);
+  double ux = up.x(up.step(up.at)), lx = low.x(low.step(low.at));
+  for (;;) {
+    if (!(lh < uh)) reject_not_monotone(r, up.at, "the boundary chains meet");
+    const double nx = ux < lx ? ux : lx;
+    visit(x, nx, lh, uh);
+    if (nx == xmax) break;
+    // Candidate next horizontal edges of both chains, past the vertical edge at nx.
+    const std::size_t u2 = up.step2(up.at), l2 = low.step2(low.at);
+    const double u2h = up.y(u2), u2x = up.x(up.step(u2));
+    const double l2h = low.y(l2), l2x = low.x(low.step(l2));
+    const bool step_up = ux == nx, step_low = lx == nx;
+    const bool up_back = step_up & !(u2x > nx), low_back = step_low & !(l2x > nx);
+    if (up_back | low_back)
+      reject_not_monotone(r, up_back ? up.step(u2) : low.step(l2),
+                          std::string("the ") + (up_back ? "upper" : "lower") +
+                              " boundary chain turns back to the left");
+    const double uh_next = step_up ? u2h : uh, lh_next = step_low ? l2h : lh;
+    // At the boundary the column must still be one interval of positive length.
+    if (!((lh > lh_next ? lh : lh_next) < (uh < uh_next ? uh : uh_next)))
+      reject_not_monotone(r, step_up ? u2 : up.at,
+                          "the boundary chains meet at x = " + format_number(nx));
+    up.at = step_up ? u2 : up.at;
+    low.at = step_low ? l2 : low.at;
+    ux = step_up ? u2x : ux;
+    lx = step_low ? l2x : lx;
+    uh = uh_next;
+    lh = lh_next;
+    x = nx;
+  }
+  // Both chains end at xmax; they must end at the two vertices of one vertical edge, or the ring
+  // continues between them and some vertical line meets P more than once.
+  const std::size_t up_end = up.step(up.at), low_end = low.step(low.at);
+  if (up.step(up_end) != low_end)
+    reject_not_monotone(r, up.step(up_end),
+                        "the vertical line at the rightmost x meets P more than once");
 }
 
 }  // namespace detail
 
-// Validates that `r` is a simple x-monotone polygon and returns its slabs. Throws
-// not_monotone_error or invalid_polygon_error (self_intersection) naming the vertex.
+// Validates that `r` is a simple x-monotone polygon and calls visit(x_left, x_right, lo, hi) for
+// each slab from left to right. Throws not_monotone_error or invalid_polygon_error
+// (self_intersection) naming the vertex; slabs already visited stay visited.
+template <class Visit>
+void for_each_slab(const ring& r, Visit&& visit) {
+  const std::size_t n = r.size(), left = detail::leftmost_edge(r);
+  const std::size_t left_next = left + 1 == n ? 0 : left + 1;
+  const double* xy = r.interleaved();
+  if (r[left_next].y > r[left].y)  // upper chain runs forward along the ring
+    detail::merge_chains(r, detail::chain_walk<true>{xy, n, left_next},
+                         detail::chain_walk<false>{xy, n, left}, visit);
+  else
+    detail::merge_chains(r, detail::chain_walk<false>{xy, n, left},
+                         detail::chain_walk<true>{xy, n, left_next}, visit);
+}
+
+// Validates `r` (see for_each_slab) and returns its slabs as arrays.
 inline slabs decompose_x_monotone(const ring& r) {
-  double xmin, xmax;
-  const std::size_t a = detail::leftmost_edge(r, xmin, xmax);
-  const std::size_t b = (a + 1) % r.size();
-  detail::chain_cursor upper{&r, b, +1}, lower{&r, a, -1};
-  if (r[b].y < r[a].y) {
-    upper = {&r, a, -1};
-    lower = {&r, b, +1};
-  }
   slabs s;
   s.x.reserve(r.size() / 2);
   s.lo.reserve(r.size() / 2);
   s.hi.reserve(r.size() / 2);
-  s.x.push_back(xmin);
-  for (;;) {
-    const double uh = upper.height(), lh = lower.height();
-    if (!(lh < uh))
-      detail::reject_not_monotone(r, upper.at, "the boundary chains meet between the extreme edges");
-    const double ux = upper.end_x(), lx = lower.end_x();
-    const double next_x = std::min(ux, lx);
-    s.lo.push_back(lh);
-    s.hi.push_back(uh);
-    s.x.push_back(next_x);
-    if (next_x == xmax) break;
-    if (ux == next_x) detail::advance(upper, "upper");
-    if (lx == next_x) detail::advance(lower, "lower");
-    // At the boundary both chains may step; the column there must still be one open interval.
-    const double top_low = std::min(uh, upper.height()), bottom_high = std::max(lh, lower.height());
-    if (!(bottom_high < top_low))
-      detail::reject_not_monotone(r, upper.at, "the boundary chains meet at x = " +
-                                                   detail::format_number(next_x));
-  }
+  bool first = true;
+  for_each_slab(r, [&](double x_left, double x_right, double lo, double hi) {
+    if (first) s.x.push_back(x_left);
+    first = false;
+    s.x.push_back(x_right);
+    s.lo.push_back(lo);
+    s.hi.push_back(hi);
+  });
   return s;
 }
 

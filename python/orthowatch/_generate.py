@@ -1,0 +1,178 @@
+"""Seeded random x-monotone orthogonal polygons with integer coordinates.
+
+``generate(n_vertices)`` builds benchmark polygons of an exact size (vectorised with numpy, fast
+up to 10^7 vertices); ``generate(slabs=...)`` builds small, varied test polygons. Both return a
+counter-clockwise (n, 2) int64 array without repeated or collinear vertices, and both are
+deterministic for a given seed.
+
+Every polygon is described by its slabs (docs/paper-algorithm.md, section 1): boundaries
+x_0 < ... < x_m and intervals [lo_t, hi_t] with lo_t < hi_t, consecutive intervals overlapping
+with positive length and differing in lo or hi. The vertices follow from the slabs: the lower
+chain left to right, then the upper chain right to left.
+"""
+
+from __future__ import annotations
+
+import operator
+from typing import List
+
+import numpy as np
+
+__all__ = ["generate"]
+
+# n_vertices mode: random-walk step range and extra corridor height. Small values keep the
+# corridors short-lived, so a polygon splits into many balanced groups.
+_WALK_STEP = 3  # steps of the walk A_r are drawn from -_WALK_STEP.._WALK_STEP
+_HIGH_GAP = 3  # B_r = max(A_r, A_{r+1}) + 1 + (0.._HIGH_GAP)
+_MAX_WIDTH = 10  # slab widths are drawn from 1.._MAX_WIDTH
+
+
+def _as_count(value: object, name: str) -> int:
+    if isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be an integer, got {value!r}")
+    try:
+        return operator.index(value)  # type: ignore[arg-type]
+    except TypeError:
+        raise TypeError(f"{name} must be an integer, got {type(value).__name__}") from None
+
+
+def generate(n_vertices: int | None = None, *, slabs: int | None = None,
+             seed: int = 0) -> np.ndarray:
+    """A random x-monotone orthogonal polygon as a C-contiguous (n, 2) int64 array (CCW).
+
+    Give exactly one of ``n_vertices`` (benchmarks: an even count >= 6; every interior slab
+    boundary changes exactly one chain, so the polygon has n_vertices / 2 - 1 slabs) or
+    ``slabs`` (tests: small polygons, >= 1 slab, where either chain or both may change at a
+    boundary and coordinates come from a small range). The same seed gives the same polygon.
+    """
+    if (n_vertices is None) == (slabs is None):
+        raise TypeError("generate() needs exactly one of n_vertices or slabs")
+    seed = _as_count(seed, "seed")
+    rng = np.random.default_rng(seed)
+    if n_vertices is not None:
+        n = _as_count(n_vertices, "n_vertices")
+        if n < 6 or n % 2:
+            raise ValueError(f"n_vertices must be an even integer >= 6, got {n}")
+        return _benchmark_polygon(n // 2 - 1, rng)
+    m = _as_count(slabs, "slabs")
+    if m < 1:
+        raise ValueError(f"slabs must be >= 1, got {m}")
+    return _test_polygon(m, rng)
+
+
+# --------------------------------------------------------------------------------------------
+# n_vertices mode
+# --------------------------------------------------------------------------------------------
+
+
+def _benchmark_polygon(m: int, rng: np.random.Generator) -> np.ndarray:
+    """m slabs from a zigzag level sequence w_0 < w_1 > w_2 < ... (vectorised).
+
+    Slab t spans the levels w_t and w_{t+1}, so consecutive slabs share one level and exactly
+    one chain changes at each interior boundary: 2m + 2 vertices. Lows (even positions) are
+    L_r = 2 A_r + (r % 2) and highs (odd positions) H_r = 2 B_r + (r % 2) with
+    B_r = max(A_r, A_{r+1}) + 1 + gap: parity makes consecutive lows (and highs) distinct, and
+    every high exceeds both neighbouring lows, so consecutive slabs overlap.
+    """
+    n_lows = m // 2 + 1  # w_0, w_2, ..., up to w_m
+    n_highs = (m + 1) // 2  # w_1, w_3, ...
+    steps = rng.integers(-_WALK_STEP, _WALK_STEP + 1, size=n_highs + 1, dtype=np.int8)
+    walk = np.cumsum(steps, dtype=np.int64)
+    del steps
+    parity_low = np.arange(n_lows, dtype=np.int64) % 2
+    lows = 2 * walk[:n_lows] + parity_low
+    del parity_low
+    gaps = rng.integers(0, _HIGH_GAP + 1, size=n_highs, dtype=np.int8)
+    highs = np.maximum(walk[:-1], walk[1:]) + 1
+    highs += gaps
+    del gaps, walk
+    highs *= 2
+    highs += np.arange(n_highs, dtype=np.int64) % 2
+    widths = rng.integers(1, _MAX_WIDTH + 1, size=m, dtype=np.int8)
+    x = np.zeros(m + 1, dtype=np.int64)
+    np.cumsum(widths, out=x[1:])
+    del widths
+    return _zigzag_vertices(x, lows, highs)
+
+
+def _zigzag_vertices(x: np.ndarray, lows: np.ndarray, highs: np.ndarray) -> np.ndarray:
+    """Vertices of the zigzag polygon: each level is one horizontal edge (two vertices).
+
+    Low r = w_{2r} spans slabs 2r-1 and 2r, i.e. x_{2r-1}..x_{2r+1} (clamped to x_0..x_m);
+    high r = w_{2r+1} spans x_{2r}..x_{2r+2}. The lower chain runs left to right, the upper
+    chain right to left, which makes the polygon counter-clockwise.
+    """
+    m = len(x) - 1
+    n_lows, n_highs = len(lows), len(highs)
+    out = np.empty((2 * (n_lows + n_highs), 2), dtype=np.int64)
+    lower = out[: 2 * n_lows]
+    r2 = np.arange(0, 2 * n_lows, 2, dtype=np.int64)  # 2r
+    lower[0::2, 0] = x[np.maximum(r2 - 1, 0)]
+    lower[1::2, 0] = x[np.minimum(r2 + 1, m)]
+    lower[0::2, 1] = lows
+    lower[1::2, 1] = lows
+    upper = out[2 * n_lows:]
+    r2 = np.arange(2 * (n_highs - 1), -1, -2, dtype=np.int64)  # 2r, r descending
+    upper[0::2, 0] = x[np.minimum(r2 + 2, m)]
+    upper[1::2, 0] = x[r2]
+    upper[0::2, 1] = highs[::-1]
+    upper[1::2, 1] = highs[::-1]
+    return out
+
+
+# --------------------------------------------------------------------------------------------
+# slabs mode
+# --------------------------------------------------------------------------------------------
+
+
+def _next_interval(lo: int, hi: int, top: int, rng: np.random.Generator) -> tuple:
+    """The next slab's (lo, hi) in 0..top: lo < hi, positive overlap, lo or hi changed.
+
+    Which chain changes is drawn per boundary (lower, upper or both); a new value is either a
+    small step from the old one or uniform over the range, so equal heights, staircases,
+    funnels and peaks are all common.
+    """
+    while True:
+        which = rng.integers(0, 3)  # 0: lower chain, 1: upper chain, 2: both
+        new_lo = lo if which == 1 else _new_level(lo, top, rng)
+        new_hi = hi if which == 0 else _new_level(hi, top, rng)
+        changed = (which == 1 or new_lo != lo) and (which == 0 or new_hi != hi)
+        if changed and new_lo < new_hi and min(hi, new_hi) > max(lo, new_lo):
+            return new_lo, new_hi
+
+
+def _new_level(old: int, top: int, rng: np.random.Generator) -> int:
+    if rng.random() < 0.5:
+        return int(np.clip(old + rng.choice((-2, -1, 1, 2)), 0, top))
+    return int(rng.integers(0, top + 1))
+
+
+def _test_polygon(m: int, rng: np.random.Generator) -> np.ndarray:
+    """A small polygon with m slabs, built slab by slab."""
+    top = int(rng.integers(2, 9))  # small coordinate range: many equal heights
+    lo = int(rng.integers(0, top))
+    hi = int(rng.integers(lo + 1, top + 1))
+    los, his = [lo], [hi]
+    for _ in range(m - 1):
+        lo, hi = _next_interval(lo, hi, top, rng)
+        los.append(lo)
+        his.append(hi)
+    widths = rng.integers(1, 4, size=m)
+    x = [int(v) for v in np.concatenate(([0], np.cumsum(widths))) + int(rng.integers(-3, 4))]
+    shift = int(rng.integers(-3, 4))
+    return _slab_vertices(x, [v + shift for v in los], [v + shift for v in his])
+
+
+def _slab_vertices(x: List[int], lo: List[int], hi: List[int]) -> np.ndarray:
+    """CCW vertices of the polygon with slabs [x_t, x_{t+1}] x [lo_t, hi_t]."""
+    m = len(lo)
+    points = [(x[0], lo[0])]
+    for t in range(1, m):  # lower chain, left to right: a vertical edge where lo changes
+        if lo[t] != lo[t - 1]:
+            points += [(x[t], lo[t - 1]), (x[t], lo[t])]
+    points += [(x[m], lo[m - 1]), (x[m], hi[m - 1])]
+    for t in range(m - 1, 0, -1):  # upper chain, right to left
+        if hi[t] != hi[t - 1]:
+            points += [(x[t], hi[t]), (x[t], hi[t - 1])]
+    points.append((x[0], hi[0]))
+    return np.ascontiguousarray(np.array(points, dtype=np.int64))

@@ -1,0 +1,106 @@
+"""Benchmark: ``python -m orthowatch.bench [--sizes 1000 10000 ...] [--repeat R]``.
+
+For each size n it prints, measured in one fresh process per size (so that peak memory is that
+size's own):
+
+- ``cpp ms``: the C++ core alone (a timer around the core call inside the extension),
+- ``python ms``: ``orthowatch.solve`` on a C-contiguous float64 array,
+- ``ref ms``: the pure-Python reference sweep (n <= 10^5 only),
+- ``sum ms``: one numpy pass (``np.sum``) over the same coordinate array,
+- ``ratio``: python / sum, ``py/cpp``: python / cpp, ``ns/vertex``: cpp time per vertex,
+- ``peak MB``: the process's peak resident memory.
+
+Times are the minimum over repeats. Targets (issue 2): ratio <= 10 and py/cpp <= 1.3 for
+n >= 10^5; ns/vertex flat within 2x from 10^4 to 10^7.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import resource
+import subprocess
+import sys
+import time
+from typing import Callable, Dict, List
+
+import numpy as np
+
+DEFAULT_SIZES = [10**3, 10**4, 10**5, 10**6, 10**7]
+REFERENCE_LIMIT = 10**5
+
+
+def _best_of(repeat: int, fn: Callable[[], object]) -> float:
+    best = float("inf")
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def _even_vertex_count(n: int) -> int:
+    return max(6, n - (n % 2))
+
+
+def measure_one(n: int, repeat: int, visibility: str = "rect") -> Dict[str, float]:
+    """Measures one size in this process."""
+    from . import _core, reference, solve
+    from ._generate import generate
+
+    vertices = np.ascontiguousarray(generate(_even_vertex_count(n), seed=n), dtype=np.float64)
+    reps = repeat if n < 10**6 else max(2, repeat // 3)
+    cpp = min(_core.solve_timed(vertices, visibility, "paper")[3] for _ in range(reps))
+    python = _best_of(reps, lambda: solve(vertices, visibility=visibility))
+    numpy_sum = _best_of(reps * 3, lambda: np.sum(vertices))
+    ref = float("nan")
+    if n <= REFERENCE_LIMIT:
+        ref = _best_of(1, lambda: reference.solve(vertices, visibility=visibility))
+    peak_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return {
+        "n": float(len(vertices)),
+        "cpp": cpp,
+        "python": python,
+        "ref": ref,
+        "sum": numpy_sum,
+        "peak_mb": peak_kb / 1024.0,
+    }
+
+
+def _row(m: Dict[str, float]) -> str:
+    ref = "-" if m["ref"] != m["ref"] else f"{m['ref'] * 1e3:10.2f}"
+    return (
+        f"{int(m['n']):>10d} {m['cpp'] * 1e3:9.3f} {m['python'] * 1e3:10.3f} {ref:>10} "
+        f"{m['sum'] * 1e3:8.3f} {m['python'] / m['sum']:7.2f} {m['python'] / m['cpp']:7.2f} "
+        f"{m['cpp'] / m['n'] * 1e9:10.2f} {m['peak_mb']:8.1f}"
+    )
+
+
+HEADER = (
+    f"{'n':>10} {'cpp ms':>9} {'python ms':>10} {'ref ms':>10} {'sum ms':>8} {'ratio':>7} "
+    f"{'py/cpp':>7} {'ns/vertex':>10} {'peak MB':>8}"
+)
+
+
+def main(argv: List[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m orthowatch.bench")
+    parser.add_argument("--sizes", type=int, nargs="+", default=DEFAULT_SIZES)
+    parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument("--visibility", choices=("rect", "axis"), default="rect")
+    parser.add_argument("--one", type=int, help=argparse.SUPPRESS)  # child process mode
+    args = parser.parse_args(argv)
+    if args.one is not None:
+        print(json.dumps(measure_one(args.one, args.repeat, args.visibility)))
+        return 0
+    print(f"orthowatch.bench: algorithm=paper visibility={args.visibility}, min of repeats")
+    print(HEADER)
+    for n in args.sizes:
+        cmd = [sys.executable, "-m", "orthowatch.bench", "--one", str(n), "--repeat",
+               str(args.repeat), "--visibility", args.visibility]
+        out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+        print(_row(json.loads(out.strip().splitlines()[-1])), flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,73 @@
+"""Shared pieces of the generated-polygon sweeps: case lists, start points, comparisons.
+
+The sweeps are sized by the environment variable ORTHOWATCH_SWEEP: "sample" (default, what CI
+runs) or "full" (the documented full run; see README). Helpers here never call the solver's
+internals: they compare the public C++ route (orthowatch.solve) with the independent reference
+(orthowatch.reference) and with the exact brute-force checker (brute_coverage).
+"""
+
+from __future__ import annotations
+
+import os
+from fractions import Fraction
+from typing import List, Sequence, Tuple
+
+import numpy as np
+
+import brute_coverage
+import orthowatch
+from orthowatch import reference
+
+FULL = os.environ.get("ORTHOWATCH_SWEEP", "sample") == "full"
+MODELS = ("rect", "axis")
+
+
+def seeds(sample: int, full: int) -> range:
+    return range(full if FULL else sample)
+
+
+def small_polygon(seed: int, max_slabs: int = 8) -> np.ndarray:
+    """A varied x-monotone polygon with 1..max_slabs slabs, deterministic in the seed."""
+    slabs = 1 + seed % max_slabs
+    return orthowatch.generate(slabs=slabs, seed=seed)
+
+
+def boundary_starts(vertices: np.ndarray, seed: int, count: int = 4) -> List[Tuple[float, float]]:
+    """Start points on the boundary: two vertices, an edge midpoint and a point a quarter along
+    another edge (all exactly representable as doubles for integer vertices)."""
+    rng = np.random.default_rng(seed)
+    n = len(vertices)
+    picks = rng.integers(0, n, size=count)
+    starts = []
+    for j, i in enumerate(picks):
+        a, b = vertices[i], vertices[(i + 1) % n]
+        t = (0.0, 0.0, 0.5, 0.25)[j % 4]
+        starts.append((float(a[0] + t * (b[0] - a[0])), float(a[1] + t * (b[1] - a[1]))))
+    return starts
+
+
+def exact_length(points: Sequence[Sequence[float]]) -> Fraction:
+    total = Fraction(0)
+    for (x0, y0), (x1, y1) in zip(points, points[1:]):
+        total += abs(Fraction(x1) - Fraction(x0)) + abs(Fraction(y1) - Fraction(y0))
+    return total
+
+
+def assert_same_as_reference(vertices, visibility: str, start=None) -> orthowatch.Route:
+    """The C++ route equals the reference route exactly (points, bends, length)."""
+    got = orthowatch.solve(vertices, visibility=visibility, start=start)
+    want = reference.solve(vertices, visibility=visibility, start=start)
+    assert got.points.tolist() == [list(p) for p in want.points], (vertices.tolist(), start)
+    assert got.bends == want.bends
+    assert Fraction(got.length) == want.length  # integer inputs: the length is exact
+    return got
+
+
+def assert_covers(vertices, route: orthowatch.Route) -> None:
+    """The exact checker, which shares no code with the solver, accepts the route."""
+    points = route.points.tolist()
+    witness = brute_coverage.uncovered_witness(vertices.tolist(), points, route.visibility)
+    assert witness is None, (vertices.tolist(), points, route.visibility, witness)
+    if route.bends or len(points) > 1:
+        assert route.bends == max(len(points) - 2, 0)
+    assert Fraction(route.length) == exact_length(points)

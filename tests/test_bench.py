@@ -1,0 +1,20 @@
+"""The benchmark runs and prints a full row per size (a smoke test, not a timing test)."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+
+def test_bench_prints_a_row_per_size():
+    out = subprocess.run(
+        [sys.executable, "-m", "orthowatch.bench", "--sizes", "1000", "4000", "--repeat", "1"],
+        check=True, capture_output=True, text=True,
+    ).stdout.splitlines()
+    assert out[1].split()[:3] == ["n", "cpp", "ms"]
+    rows = [line.split() for line in out[2:]]
+    assert [int(r[0]) for r in rows] == [1000, 4000]
+    for row in rows:
+        assert len(row) == 9
+        cpp, python, ref, numpy_sum = (float(v) for v in row[1:5])
+        assert cpp > 0 and python >= cpp and ref > 0 and numpy_sum > 0

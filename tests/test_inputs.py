@@ -199,7 +199,6 @@ def _rect_with(x):
     [
         np.array(_rect_with(2**53 + 1), dtype=np.int64),
         np.array(_rect_with(-(2**53) - 1), dtype=np.int64),
-        np.array(_rect_with(2**62), dtype=np.int64),
         np.array(_rect_with(2**63 + 1), dtype=np.uint64),
         _rect_with(2**53 + 1),  # Python ints -> int64 array
         _rect_with(2**70 + 1),  # Python ints beyond int64 -> object array
@@ -207,10 +206,10 @@ def _rect_with(x):
         np.array(_rect_with(2**53 + 1), dtype=object),
         {"vertices": _rect_with(2**53 + 1)},
     ],
-    ids=["int64", "int64_neg", "int64_2^62", "uint64", "pyint", "pyint_2^70+1", "pyint_neg",
+    ids=["int64", "int64_neg", "uint64", "pyint", "pyint_2^70+1", "pyint_neg",
          "object_array", "mapping"],
 )
-def test_integers_above_2_53_are_rejected(vertices):
+def test_integers_above_2_53_that_a_double_cannot_hold_are_rejected(vertices):
     with pytest.raises(InvalidArgumentError) as info:
         orthowatch.solve(vertices)
     assert isinstance(info.value, ValueError)
@@ -225,13 +224,6 @@ def test_integers_up_to_2_53_are_accepted_exactly():
     assert int(r.points[1, 0]) == big and r.length == float(big)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG: _api._exact_float64 rejects every integer of magnitude > 2**53 in an int/uint "
-    "array (even exactly representable ones such as 2**62) but accepts exactly representable "
-    "big integers in an object array (2**62, 2**70), so the same value is accepted or rejected "
-    "depending on the container",
-)
 def test_big_exact_integer_is_treated_the_same_in_every_container():
     outcomes = []
     for verts in (
@@ -245,7 +237,7 @@ def test_big_exact_integer_is_treated_the_same_in_every_container():
             outcomes.append("accepted")
         except InvalidArgumentError:
             outcomes.append("rejected")
-    assert len(set(outcomes)) == 1, outcomes
+    assert outcomes == ["accepted"] * 4, outcomes  # 2**62 and 2**70 are doubles exactly
 
 
 @pytest.mark.parametrize(
@@ -281,12 +273,6 @@ def test_non_numbers_are_rejected():
             orthowatch.solve(bad)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=pytest.fail.Exception,
-    reason="BUG: np.asarray turns a list mixing Python ints and floats into float64 before the "
-    "2**53 check in _api._exact_float64, so 2**53 + 1 is silently rounded to 2**53",
-)
 def test_big_integer_mixed_with_floats_is_rejected():
     verts = [(0, 0), (2**53 + 1, 0.5), (2**53 + 1, 1), (0, 1)]
     with pytest.raises(InvalidArgumentError):
@@ -296,13 +282,6 @@ def test_big_integer_mixed_with_floats_is_rejected():
 _LONGDOUBLE_IS_WIDER = np.finfo(np.longdouble).nmant > np.finfo(np.float64).nmant
 
 
-@pytest.mark.xfail(
-    condition=_LONGDOUBLE_IS_WIDER,
-    strict=True,
-    raises=pytest.fail.Exception,
-    reason="BUG: _api._exact_float64 casts every float dtype with astype(float64); long double "
-    "values are silently rounded instead of rejected",
-)
 def test_long_double_values_are_used_exactly():
     tenth = np.longdouble(1) / np.longdouble(10)
     verts = np.array(RECT, dtype=np.longdouble) * tenth
@@ -340,12 +319,6 @@ def test_other_geometries_are_rejected():
             orthowatch.solve(form)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=(TypeError, KeyError),
-    reason="BUG: _api._ring_from_mapping calls len()/[0] on GeoJSON 'coordinates' without "
-    "checking it is a list, so malformed GeoJSON raises TypeError/KeyError, not an orthowatch error",
-)
 @pytest.mark.parametrize("coordinates", [5, {"a": 1}], ids=["number", "object"])
 def test_malformed_geojson_coordinates_raise_invalid_argument(coordinates):
     with pytest.raises(orthowatch.OrthowatchError):
@@ -415,7 +388,9 @@ def _iterations_while_inside(fn, switch_interval):
 
     With a switch interval far longer than fn takes, a thread that keeps the GIL runs fn to the
     end without ever being preempted, so the main loop cannot make a single iteration while the
-    worker is inside fn. Only a released GIL lets it run.
+    worker is inside fn. Only a released GIL lets it run. The main loop sleeps briefly every few
+    thousand iterations (releasing the GIL) so that a worker waiting to take the GIL back after
+    fn's C code returns does not wait for the long switch interval.
     """
     state = {"inside": False, "done": False, "result": None, "error": None}
 
@@ -435,9 +410,13 @@ def _iterations_while_inside(fn, switch_interval):
         worker = threading.Thread(target=work)
         during = 0
         worker.start()
+        spins = 0
         while not state["done"]:
             if state["inside"]:
                 during += 1
+            spins += 1
+            if spins % 4096 == 0:
+                time.sleep(1e-4)
         worker.join()
     finally:
         sys.setswitchinterval(old_interval)
@@ -457,11 +436,11 @@ def test_solve_releases_the_gil():
     # Control: a C call that keeps the GIL (sorting floats runs no bytecode) of similar length.
     floats = np.random.default_rng(0).random(300_000).tolist()
     _, control_solo = _timed(lambda: sorted(floats))
-    interval = max(0.25, 5 * max(solo, control_solo))
+    interval = max(10.0, 20 * max(solo, control_solo))  # robust to the OS descheduling the worker
 
     during, route = _iterations_while_inside(lambda: orthowatch.solve(verts), interval)
     _same(route, expected)
-    assert during >= 5000, (during, solo)
+    assert during >= 5000, (during, solo)  # some thousands of iterations while inside solve
 
     gil_enabled = getattr(sys, "_is_gil_enabled", lambda: True)()
     control_during, _ = _iterations_while_inside(lambda: sorted(floats), interval)
@@ -570,11 +549,6 @@ def test_length_of_an_inexact_float_route_is_the_rounded_exact_sum():
     assert r.length == float(_exact_length(r.points))
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="BUG: detail::exact_sum::value() adds the expansion smallest-first in floating point, "
-    "which is not correctly rounded; this route's length is 1 ulp too large",
-)
 def test_length_is_correctly_rounded_for_an_adversarial_route():
     # Rectangle [x0, x1] x [0, H] with x0 = 2**-160, x1 = 2**-53, H = 1 + 2**-52.
     # One slab, one group, y_1 = M_1 = H; under "axis" no trimming, so T = Pi = (x0,H), (x1,H).
@@ -588,3 +562,31 @@ def test_length_is_correctly_rounded_for_an_adversarial_route():
     exact = Fraction(h) + Fraction(x1) - Fraction(x0)
     assert float(exact) == 1 + 2.0**-52
     assert r.length == float(exact)
+
+
+_DBL_MAX = float(np.finfo(np.float64).max)
+
+
+def _square_route_from_quarter():
+    """The square [0, M]^2 (M = DBL_MAX) under "axis" from s = (M/4, 0).
+
+    One slab, one group, y_1 = M_1 = M, no trimming: T = Pi = A, B = (0, M), (M, M). The attach
+    point p = (M/4, M) is strictly between A and B, so (section 6) the candidates are
+    (i) s, p, A, B (length M + M/4 + M) and (ii) s, p, B, A (length M + 3M/4 + M), both with 2
+    bends; (i) is shorter, so the route is (i). Its exact length 2.25 M exceeds DBL_MAX, so
+    rounded to a double it is +inf.
+    """
+    m = _DBL_MAX
+    square = [(0.0, 0.0), (m, 0.0), (m, m), (0.0, m)]
+    return orthowatch.solve(square, visibility="axis", start=(m / 4, 0.0))
+
+
+def test_length_beyond_dbl_max_is_infinite():
+    r = _square_route_from_quarter()
+    assert r.length == float("inf")
+
+
+def test_fixed_variant_picks_the_shorter_candidate_beyond_dbl_max():
+    m = _DBL_MAX
+    r = _square_route_from_quarter()
+    assert r.points.tolist() == [[m / 4, 0.0], [m / 4, m], [0.0, m], [m, m]]

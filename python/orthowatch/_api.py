@@ -59,11 +59,14 @@ def _ring_from_mapping(obj: Mapping[str, Any]) -> Any:
         return _ring_from_mapping(geometry)
     if kind == "Polygon":
         rings = obj.get("coordinates")
-        if not rings:
-            raise InvalidArgumentError("GeoJSON Polygon has no coordinates")
+        if not isinstance(rings, (list, tuple)) or not rings:
+            raise InvalidArgumentError("GeoJSON Polygon 'coordinates' must be a non-empty list of rings")
+        if not all(isinstance(ring, (list, tuple)) for ring in rings):
+            raise InvalidArgumentError("GeoJSON Polygon 'coordinates' must be a list of rings")
         if len(rings) > 1:
             raise InvalidPolygonError(
-                f"polygon has {len(rings) - 1} hole(s); orthowatch needs a simple polygon"
+                f"polygon has {len(rings) - 1} hole(s); orthowatch needs a simple polygon",
+                defect="holes",
             )
         return rings[0]
     raise InvalidArgumentError(
@@ -71,30 +74,50 @@ def _ring_from_mapping(obj: Mapping[str, Any]) -> Any:
     )
 
 
+def _not_representable(value: Any) -> InvalidArgumentError:
+    return InvalidArgumentError(f"coordinate {value!r} is not exactly representable as a double")
+
+
+def _exact_from_objects(arr: np.ndarray) -> np.ndarray:
+    """Python numbers (ints of any size, floats, Fractions, Decimals...) to float64, exactly."""
+    out = np.empty(arr.shape, dtype=np.float64)
+    flat_out = out.reshape(-1)
+    for i, value in enumerate(arr.reshape(-1)):
+        if isinstance(value, (bool, np.bool_)):
+            raise InvalidArgumentError(f"coordinate {value!r} is a boolean, not a number")
+        try:
+            as_float = float(value)
+        except (TypeError, ValueError, OverflowError):
+            if isinstance(value, (int, np.integer)):
+                raise _not_representable(value) from None
+            raise InvalidArgumentError(f"coordinate {value!r} is not a number") from None
+        # Python compares int/Fraction/Decimal with float exactly; NaN is left to the core.
+        if as_float == as_float and as_float != value:
+            raise _not_representable(value)
+        flat_out[i] = as_float
+    return out
+
+
 def _exact_float64(arr: np.ndarray) -> np.ndarray:
     """Converts coordinates to float64, refusing any value the conversion would change."""
-    if arr.dtype.kind == "f":
-        return arr.astype(np.float64, copy=False)
-    if arr.dtype.kind in "iu":
-        if arr.size and int(np.abs(arr).max()) > _EXACT_INT_LIMIT:
-            raise InvalidArgumentError(
-                "an integer coordinate exceeds 2**53 and is not exactly representable as a double"
-            )
-        return arr.astype(np.float64)
-    if arr.dtype.kind == "O":
-        out = np.empty(arr.shape, dtype=np.float64)
-        flat_in, flat_out = arr.reshape(-1), out.reshape(-1)
-        for i, value in enumerate(flat_in):
-            try:
-                as_float = float(value)
-            except (TypeError, ValueError):
-                raise InvalidArgumentError(f"coordinate {value!r} is not a number") from None
-            if as_float == as_float and as_float != value:  # NaN is left to the core to name
-                raise InvalidArgumentError(
-                    f"coordinate {value!r} is not exactly representable as a double"
-                )
-            flat_out[i] = as_float
+    kind = arr.dtype.kind
+    if kind == "f":
+        if arr.dtype.itemsize <= 8:  # float16/32/64 widen exactly
+            return arr.astype(np.float64, copy=False)
+        out = arr.astype(np.float64)  # long double: check that nothing was rounded
+        changed = (out.astype(arr.dtype) != arr) & ~np.isnan(arr)
+        if changed.any():
+            raise _not_representable(arr[changed][0])
         return out
+    if kind in "iu":
+        out = arr.astype(np.float64)
+        big = (arr > _EXACT_INT_LIMIT) | (arr < -_EXACT_INT_LIMIT)
+        for value in arr[big]:  # rare: only integers beyond 2**53 need an exact look
+            if int(float(int(value))) != int(value):
+                raise _not_representable(int(value))
+        return out
+    if kind == "O":
+        return _exact_from_objects(arr)
     raise InvalidArgumentError(f"coordinates must be numbers, got dtype {arr.dtype}")
 
 
@@ -103,14 +126,17 @@ def as_vertex_array(polygon: PolygonLike) -> np.ndarray:
 
     Accepts an (n, 2) array-like, a shapely Polygon, any object with ``__geo_interface__``, or a
     GeoJSON-like mapping (Polygon, Feature, or ``{"vertices": ...}``). A C-contiguous float64
-    array is returned as is, without a copy.
+    array is returned as is, without a copy. Values that a double cannot hold exactly are
+    refused (InvalidArgumentError), never rounded.
     """
     if hasattr(polygon, "__geo_interface__") and not isinstance(polygon, np.ndarray):
         polygon = polygon.__geo_interface__
     if isinstance(polygon, Mapping):
         polygon = _ring_from_mapping(polygon)
     try:
-        arr = np.asarray(polygon)
+        # Sequences go through Python objects so that numpy cannot round a big int mixed
+        # with floats before we look at it.
+        arr = polygon if isinstance(polygon, np.ndarray) else np.asarray(polygon, dtype=object)
     except (TypeError, ValueError) as exc:
         raise InvalidArgumentError(f"cannot read vertices: {exc}") from None
     if arr.ndim != 2 or arr.shape[1] != 2:

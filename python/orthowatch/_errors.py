@@ -20,6 +20,13 @@ class InvalidPolygonError(OrthowatchError, ValueError):
     defect: Optional[str] = None
     vertex: Optional[int] = None
 
+    def __init__(self, message: str, *, defect: Optional[str] = None,
+                 vertex: Optional[int] = None) -> None:
+        super().__init__(message)
+        if defect is not None:
+            self.defect = defect
+        self.vertex = vertex
+
 
 class NotMonotoneError(InvalidPolygonError):
     """A simple orthogonal polygon that is not x-monotone."""

@@ -53,6 +53,8 @@ def _read_json(path: str) -> Any:
         return json.loads(text)
     except json.JSONDecodeError as exc:
         raise _InputError(f"{path} is not valid JSON: {exc}") from None
+    except RecursionError:
+        raise _InputError(f"{path}: JSON nested too deeply") from None
 
 
 def _number(v: float) -> Any:

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "detail/exact_sum.hpp"
@@ -41,17 +42,17 @@ inline bool continues_straight(point a, point b, point c) {
 }
 
 // Builds a route from an orthogonal point sequence: drops repeats and straight-through points.
-inline route normalised_route(const std::vector<point>& pts) {
-  route r;
-  r.points.reserve(pts.size());
-  for (const point& p : pts) {
-    if (!r.points.empty() && r.points.back() == p) continue;
-    while (r.points.size() >= 2 &&
-           continues_straight(r.points[r.points.size() - 2], r.points.back(), p))
-      r.points.pop_back();
-    r.points.push_back(p);
+// Works in place (the kept points are compacted to the front), so no second buffer is needed.
+inline route normalised_route(std::vector<point> pts) {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const point p = pts[i];
+    if (kept > 0 && pts[kept - 1] == p) continue;
+    while (kept >= 2 && continues_straight(pts[kept - 2], pts[kept - 1], p)) --kept;
+    pts[kept++] = p;
   }
-  return r;
+  pts.resize(kept);
+  return route{std::move(pts)};
 }
 
 }  // namespace detail

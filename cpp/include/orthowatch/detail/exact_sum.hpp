@@ -1,13 +1,21 @@
 // SPDX-License-Identifier: MIT
-// orthowatch — exact sums of doubles (Shewchuk's expansion arithmetic).
+// orthowatch — exact sums of coordinate differences.
 //
-// Route lengths are sums of coordinate differences; comparing two of them with rounded doubles could
-// pick the longer route. An expansion keeps the sum exactly as a short list of non-overlapping
-// doubles, so comparisons are exact and the reported value is the rounded exact sum.
+// Route lengths are sums of coordinate differences; comparing two of them with rounded doubles
+// could pick the longer route. Two representations:
+// - fast: a plain double sum, kept as long as every difference and every partial sum is exact
+//   (checked with Knuth's TwoSum; true for integer coordinates below 2^52, the common case);
+// - exact: once any step would round, a 2304-bit two's-complement integer counting units of
+//   2^-1074. Every finite double is an integer multiple of 2^-1074 below 2^1024, so this holds any
+//   sum of up to 2^200 doubles exactly: no rounding and no overflow.
+// The reported value is the exact sum rounded once, to nearest with ties to even.
 #pragma once
 
+#include <array>
+#include <cmath>
 #include <cstddef>
-#include <vector>
+#include <cstdint>
+#include <cstring>
 
 namespace orthowatch::detail {
 
@@ -15,55 +23,153 @@ class exact_sum {
  public:
   // Adds |b - a| exactly.
   void add_distance(double a, double b) {
-    if (a <= b)
-      add_exact_difference(b, a);
-    else
-      add_exact_difference(a, b);
+    const double hi = a <= b ? b : a, lo = a <= b ? a : b;
+    if (fast_) {
+      const double d = hi - lo, s = sum_ + d;
+      // Both steps exact (a NaN error from an overflow also fails the test).
+      if (rounding_error(hi, -lo, d) == 0.0 && rounding_error(sum_, d, s) == 0.0) {
+        sum_ = s;
+        return;
+      }
+      go_exact();
+    }
+    add(hi, false);
+    add(lo, true);
   }
-  // Adds b - a exactly (the difference and its rounding error).
-  void add_exact_difference(double b, double a) {
-    const double d = b - a;
-    add(d);
-    add(two_sum_error(b, -a, d));
-  }
+
+  // Adds (negate: subtracts) another sum.
   void add_sum(const exact_sum& other, bool negate) {
-    for (double c : other.parts_) add(negate ? -c : c);
+    if (fast_ && other.fast_) {
+      const double o = negate ? -other.sum_ : other.sum_, s = sum_ + o;
+      if (rounding_error(sum_, o, s) == 0.0) {
+        sum_ = s;
+        return;
+      }
+    }
+    go_exact();
+    if (other.fast_) {
+      add(other.sum_, negate);
+      return;
+    }
+    unsigned carry = negate ? 1u : 0u;  // two's complement: -x = ~x + 1
+    for (std::size_t i = 0; i < limbs; ++i) {
+      const std::uint64_t o = negate ? ~other.limb_[i] : other.limb_[i];
+      const std::uint64_t s = limb_[i] + o;
+      const unsigned c1 = s < o;
+      limb_[i] = s + carry;
+      carry = c1 | (limb_[i] < s);
+    }
   }
-  // Sign of the exact value: the largest-magnitude component decides in a non-overlapping expansion.
+
   int sign() const {
-    for (std::size_t i = parts_.size(); i-- > 0;)
-      if (parts_[i] != 0.0) return parts_[i] > 0 ? 1 : -1;
+    if (fast_) return sum_ > 0 ? 1 : (sum_ < 0 ? -1 : 0);
+    if (limb_[limbs - 1] >> 63) return -1;
+    for (std::uint64_t l : limb_)
+      if (l != 0) return 1;
     return 0;
   }
+
+  // The exact value rounded to the nearest double, ties to even (+-infinity beyond the range).
   double value() const {
-    double v = 0.0;
-    for (double c : parts_) v += c;  // smallest first
-    return v;
+    if (fast_) return sum_;
+    if (sign() < 0) {
+      exact_sum negated;
+      negated.go_exact();
+      negated.add_sum(*this, true);
+      return -negated.magnitude();
+    }
+    return magnitude();
   }
 
  private:
-  // Knuth's TwoSum: the rounding error of s = fl(a + b).
-  static double two_sum_error(double a, double b, double s) {
-    const double bv = s - a;
-    const double av = s - bv;
+  static constexpr std::size_t limbs = 36;
+  static constexpr int unit_exponent = -1074;  // the exact form counts units of 2^-1074
+
+  // Knuth's TwoSum: the rounding error of s = fl(a + b); 0 iff the addition was exact.
+  static double rounding_error(double a, double b, double s) {
+    const double bv = s - a, av = s - bv;
     return (a - av) + (b - bv);
   }
-  // Grow-expansion with zero elimination: parts_ stays non-overlapping, increasing magnitude.
-  void add(double b) {
-    if (b == 0.0) return;
-    std::size_t out = 0;
-    double q = b;
-    for (double e : parts_) {
-      const double s = q + e;
-      const double err = two_sum_error(q, e, s);
-      q = s;
-      if (err != 0.0) parts_[out++] = err;
-    }
-    parts_.resize(out);
-    if (q != 0.0) parts_.push_back(q);
+
+  void go_exact() {
+    if (!fast_) return;
+    fast_ = false;
+    limb_.fill(0);
+    add(sum_, false);  // the fast sum so far is exact
   }
 
-  std::vector<double> parts_;
+  // Adds (or subtracts) the finite double v = mantissa * 2^(shift + unit_exponent) exactly.
+  void add(double v, bool negate) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    if (bits >> 63) negate = !negate;
+    const unsigned biased = static_cast<unsigned>(bits >> 52) & 0x7ffu;
+    std::uint64_t mantissa = bits & ((std::uint64_t{1} << 52) - 1);
+    unsigned shift = 0;  // subnormal: v = mantissa * 2^-1074
+    if (biased != 0) {
+      mantissa |= std::uint64_t{1} << 52;
+      shift = biased - 1;  // v = mantissa * 2^(biased - 1075)
+    }
+    if (mantissa == 0) return;
+    const std::size_t at = shift / 64;
+    const unsigned bit = shift % 64;
+    const std::uint64_t low = mantissa << bit, high = bit ? mantissa >> (64 - bit) : 0;
+    if (negate)
+      subtract_at(at, low, high);
+    else
+      add_at(at, low, high);
+  }
+
+  void add_at(std::size_t at, std::uint64_t low, std::uint64_t high) {
+    std::uint64_t s = limb_[at] + low;
+    unsigned carry = s < low;
+    limb_[at] = s;
+    s = limb_[at + 1] + high;
+    unsigned next = s < high;
+    s += carry;
+    next |= s < carry;
+    limb_[at + 1] = s;
+    for (std::size_t i = at + 2; next && i < limbs; ++i) next = ++limb_[i] == 0;
+  }
+
+  void subtract_at(std::size_t at, std::uint64_t low, std::uint64_t high) {
+    const unsigned borrow = limb_[at] < low;
+    limb_[at] -= low;
+    std::uint64_t d = limb_[at + 1];
+    unsigned next = d < high;
+    d -= high;
+    next |= d < borrow;
+    limb_[at + 1] = d - borrow;
+    for (std::size_t i = at + 2; next && i < limbs; ++i) next = limb_[i]-- == 0;
+  }
+
+  bool bit_at(int pos) const { return (limb_[pos / 64] >> (pos % 64)) & 1u; }
+
+  // Rounds a non-negative exact accumulator to the nearest double, ties to even.
+  double magnitude() const {
+    int top = -1;  // position of the highest set bit
+    for (std::size_t i = limbs; i-- > 0;)
+      if (limb_[i] != 0) {
+        int p = 63;
+        while (!((limb_[i] >> p) & 1u)) --p;
+        top = static_cast<int>(i) * 64 + p;
+        break;
+      }
+    if (top < 0) return 0.0;
+    const int low = top - 52 > 0 ? top - 52 : 0;  // at most 53 significant bits
+    std::uint64_t mantissa = 0;
+    for (int p = top; p >= low; --p) mantissa = (mantissa << 1) | bit_at(p);
+    if (low > 0 && bit_at(low - 1)) {  // at least half a unit below the kept bits
+      bool sticky = false;
+      for (int p = low - 2; p >= 0 && !sticky; --p) sticky = bit_at(p);
+      if (sticky || (mantissa & 1u)) ++mantissa;  // 2^53 is still exact
+    }
+    return std::ldexp(static_cast<double>(mantissa), low + unit_exponent);
+  }
+
+  bool fast_ = true;
+  double sum_ = 0.0;
+  std::array<std::uint64_t, limbs> limb_{};
 };
 
 // Exact comparison of two sums: -1, 0 or +1 for a < b, a == b, a > b.

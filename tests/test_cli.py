@@ -1,0 +1,315 @@
+"""The ``orthowatch`` command line, run as ``python -m orthowatch`` in a subprocess."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import pytest
+
+import orthowatch
+
+U = [[0, 0], [3, 0], [3, 3], [2, 3], [2, 1], [1, 1], [1, 3], [0, 3]]
+C_RIGHT = [[0, 0], [3, 0], [3, 1], [1, 1], [1, 2], [3, 2], [3, 3], [0, 3]]
+# Routes of U, worked out from docs/paper-algorithm.md: slabs [0,1]x[0,3], [1,2]x[0,1],
+# [2,3]x[0,3] form one group with corridor [0, 1], so y_1 = M_1 = 1 and Pi = (0,1), (3,1).
+#   "rect": left cut a = x_1 = 1 (hi_0 = 3 >= hi_1), right cut b = x_2 = 2 (hi_2 = 3 >= hi_1):
+#           route (1,1), (2,1).
+#   "axis": no trimming, route = Pi = (0,1), (3,1).
+#   start (0,0) under "rect": attach point p = (0, 1) (column x_0 of group 1), at or before
+#           A = (1,1), so the route is s, p, then Pi from p to B = (2,1): (0,0), (0,1), (2,1).
+U_RECT = [[1, 1], [2, 1]]
+U_AXIS = [[0, 1], [3, 1]]
+U_RECT_FROM_ORIGIN = [[0, 0], [0, 1], [2, 1]]
+
+
+def run(*args, stdin: str | None = None, cwd: Path | None = None) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "orthowatch", *map(str, args)],
+        input=stdin,
+        capture_output=True,
+        text=True,
+        cwd=cwd or tempfile.gettempdir(),  # never the repo root
+        timeout=120,
+    )
+
+
+def write(tmp_path: Path, name: str, data) -> Path:
+    path = tmp_path / name
+    path.write_text(data if isinstance(data, str) else json.dumps(data), encoding="utf-8")
+    return path
+
+
+def closed(verts):
+    return [list(p) for p in verts] + [list(verts[0])]
+
+
+def parse_json_output(proc: subprocess.CompletedProcess) -> dict:
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stderr == ""
+    lines = proc.stdout.splitlines()
+    assert len(lines) == 1, proc.stdout  # one JSON object, one line
+    obj = json.loads(lines[0])
+    assert isinstance(obj, dict)
+    assert set(obj) == {"route", "bends", "length", "visibility", "algorithm"}
+    return obj
+
+
+def assert_matches_solve(obj: dict, polygon, **kw) -> None:
+    r = orthowatch.solve(polygon, **kw)
+    assert obj["route"] == r.points.tolist()  # exact: integral values print as ints, others
+    assert all(type(c) in (int, float) for p in obj["route"] for c in p)  # as round-trip floats
+    assert obj["bends"] == r.bends and type(obj["bends"]) is int
+    assert obj["length"] == r.length
+    assert obj["visibility"] == r.visibility == kw.get("visibility", "rect")
+    assert obj["algorithm"] == r.algorithm == "paper"
+
+
+# ---------------------------------------------------------------------------------------------
+# Successful runs
+# ---------------------------------------------------------------------------------------------
+
+
+def test_solve_json_vertices_file(tmp_path):
+    path = write(tmp_path, "u.json", {"vertices": U})
+    obj = parse_json_output(run("solve", path, "--json", cwd=tmp_path))
+    assert obj["route"] == U_RECT and obj["bends"] == 0 and obj["length"] == 1
+    assert_matches_solve(obj, U)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_solve_json_generated_polygons(tmp_path, seed):
+    verts = orthowatch.generate(slabs=6 + seed, seed=seed).tolist()
+    path = write(tmp_path, "g.json", {"vertices": verts})
+    for vis in ("rect", "axis"):
+        obj = parse_json_output(run("solve", path, "--json", "--visibility", vis))
+        assert_matches_solve(obj, verts, visibility=vis)
+
+
+def test_non_integral_coordinates_round_trip_exactly(tmp_path):
+    verts = [[x * 0.1 + 1 / 3, y * 0.7 - 0.01] for x, y in U]
+    path = write(tmp_path, "f.json", {"vertices": verts})
+    obj = parse_json_output(run("solve", path, "--json"))
+    assert_matches_solve(obj, verts)
+    assert any(not float(c).is_integer() for p in obj["route"] for c in p)
+
+
+@pytest.mark.parametrize("kind", ["polygon", "feature", "feature_with_properties"])
+def test_geojson_files(tmp_path, kind):
+    geometry = {"type": "Polygon", "coordinates": [closed(U)]}
+    data = {
+        "polygon": geometry,
+        "feature": {"type": "Feature", "geometry": geometry},
+        "feature_with_properties": {"type": "Feature", "properties": {"name": "hall"},
+                                    "geometry": geometry, "id": 7},
+    }[kind]
+    path = write(tmp_path, "u.geojson", data)
+    obj = parse_json_output(run("solve", path, "--json"))
+    assert obj["route"] == U_RECT
+    assert_matches_solve(obj, data)
+
+
+def test_stdin(tmp_path):
+    obj = parse_json_output(run("solve", "-", "--json", stdin=json.dumps({"vertices": U})))
+    assert obj["route"] == U_RECT
+    geo = json.dumps({"type": "Feature", "geometry": {"type": "Polygon", "coordinates": [closed(U)]}})
+    assert parse_json_output(run("solve", "-", "--json", stdin=geo))["route"] == U_RECT
+
+
+def test_visibility_axis(tmp_path):
+    path = write(tmp_path, "u.json", {"vertices": U})
+    obj = parse_json_output(run("solve", path, "--visibility", "axis", "--json"))
+    assert obj["route"] == U_AXIS and obj["visibility"] == "axis" and obj["length"] == 3
+    assert_matches_solve(obj, U, visibility="axis")
+    explicit = parse_json_output(run("solve", path, "--visibility", "rect", "--json"))
+    assert explicit == parse_json_output(run("solve", path, "--json"))
+
+
+@pytest.mark.parametrize("start", [(0, 0), (3, 3), (1.5, 1), (2, 2.5), (0, 1.25)])
+def test_start(tmp_path, start):
+    path = write(tmp_path, "u.json", {"vertices": U})
+    for vis in ("rect", "axis"):
+        obj = parse_json_output(run("solve", path, "--start", *start, "--visibility", vis, "--json"))
+        assert obj["route"][0] == list(start)
+        assert_matches_solve(obj, U, visibility=vis, start=start)
+
+
+def test_start_worked_example(tmp_path):
+    path = write(tmp_path, "u.json", {"vertices": U})
+    obj = parse_json_output(run("solve", path, "--start", "0", "0", "--json"))
+    assert obj["route"] == U_RECT_FROM_ORIGIN and obj["bends"] == 1 and obj["length"] == 3
+
+
+def test_negative_start_coordinates(tmp_path):
+    shifted = [[x - 5, y - 7] for x, y in U]
+    path = write(tmp_path, "s.json", {"vertices": shifted})
+    obj = parse_json_output(run("solve", path, "--start", "-5", "-7", "--json"))
+    assert obj["route"] == [[x - 5, y - 7] for x, y in U_RECT_FROM_ORIGIN]
+
+
+def test_human_summary(tmp_path):
+    path = write(tmp_path, "u.json", {"vertices": U})
+    proc = run("solve", path, "--start", "0", "0")
+    assert proc.returncode == 0 and proc.stderr == ""
+    text = proc.stdout
+    assert "bends" in text and "length" in text
+    assert "1 bends" in text and "length 3" in text
+    assert "(0, 0) -> (0, 1) -> (2, 1)" in text
+    with pytest.raises(json.JSONDecodeError):
+        json.loads(text)
+
+
+def test_version():
+    proc = run("--version")
+    assert proc.returncode == 0
+    assert proc.stdout.strip() == f"orthowatch {orthowatch.__version__}"
+    assert orthowatch.__version__ == "0.1.0"
+
+
+def test_console_script_entry_point_is_the_same_main():
+    from importlib.metadata import entry_points
+
+    from orthowatch import cli
+
+    (ep,) = [e for e in entry_points(group="console_scripts") if e.name == "orthowatch"]
+    assert ep.value == "orthowatch.cli:main" and ep.load() is cli.main
+
+
+# ---------------------------------------------------------------------------------------------
+# Bad input: exit status 2, one line on stderr, no traceback, nothing on stdout
+# ---------------------------------------------------------------------------------------------
+
+
+def assert_bad_input(proc: subprocess.CompletedProcess, *words: str) -> str:
+    assert "Traceback" not in proc.stdout + proc.stderr, proc.stderr
+    assert proc.returncode == 2, (proc.returncode, proc.stderr)
+    assert proc.stdout == ""
+    lines = proc.stderr.splitlines()
+    assert len(lines) == 1, proc.stderr
+    assert proc.stderr.endswith("\n")
+    line = lines[0]
+    assert line.startswith("orthowatch: ")
+    for w in words:
+        assert w in line, line
+    return line
+
+
+BAD_FILES = {
+    "malformed_json": ("{bad", ["not valid JSON"]),
+    "truncated_json": ('{"vertices": [[0, 0], [1, 0]', ["not valid JSON"]),
+    "empty_file": ("", ["not valid JSON"]),
+    "json_list": (json.dumps(U), ["expected a JSON object"]),
+    "json_string": ('"hello"', ["expected a JSON object"]),
+    "json_number": ("42", ["expected a JSON object"]),
+    "json_null": ("null", ["expected a JSON object"]),
+    "unknown_object": (json.dumps({"points": U}), ["GeoJSON"]),
+    "too_few": (json.dumps({"vertices": U[:3]}), ["at least 4"]),
+    "diagonal": (json.dumps({"vertices": [[0, 0], [2, 0], [2, 2], [1, 3], [0, 2]]}),
+                 ["not axis-parallel", "vertex 2"]),
+    "self_intersection": (json.dumps({"vertices": [[0, 0], [2, 0], [2, 2], [4, 2], [4, 4],
+                                                   [2, 4], [2, 2], [0, 2]]}), ["not simple"]),
+    "spike": (json.dumps({"vertices": [[0, 0], [2, 0], [2, 1], [3, 1], [2, 1], [2, 2], [0, 2]]}),
+              ["spike", "vertex 3"]),
+    "nan": ('{"vertices": [[0, 0], [NaN, 0], [1, 1], [0, 1]]}', ["non-finite", "vertex 1"]),
+    "infinity": ('{"vertices": [[0, 0], [1e400, 0], [1e400, 1], [0, 1]]}', ["non-finite"]),
+    "not_monotone": (json.dumps({"vertices": C_RIGHT}), ["not x-monotone"]),
+    "not_monotone_geojson": (json.dumps({"type": "Polygon", "coordinates": [closed(C_RIGHT)]}),
+                             ["not x-monotone"]),
+    "hole": (json.dumps({"type": "Polygon", "coordinates": [closed([[0, 0], [9, 0], [9, 9], [0, 9]]),
+                                                            closed([[2, 2], [3, 2], [3, 3], [2, 3]])]}),
+             ["hole"]),
+    "huge_integer": (json.dumps({"vertices": [[0, 0], [2**53 + 1, 0], [2**53 + 1, 1], [0, 1]]}),
+                     ["exactly representable"]),
+    "strings": (json.dumps({"vertices": [["a", "b"], [1, 0], [1, 1], [0, 1]]}), []),
+    "ragged": (json.dumps({"vertices": [[0, 0], [1], [1, 1], [0, 1]]}), []),
+    "feature_without_geometry": (json.dumps({"type": "Feature", "geometry": None}), ["geometry"]),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_FILES))
+def test_bad_file(tmp_path, case):
+    text, words = BAD_FILES[case]
+    path = write(tmp_path, "bad.json", text)
+    assert_bad_input(run("solve", path, "--json"), *words)
+    assert_bad_input(run("solve", "-", stdin=text), *words)  # and through stdin
+
+
+def test_missing_file(tmp_path):
+    missing = tmp_path / "nope.json"
+    assert_bad_input(run("solve", missing, "--json"), "cannot read", "nope.json")
+
+
+def test_directory_instead_of_file(tmp_path):
+    assert_bad_input(run("solve", tmp_path), "cannot read")
+
+
+def test_not_utf8(tmp_path):
+    path = tmp_path / "bin.json"
+    path.write_bytes(b"\xff\xfe\x00{")
+    assert_bad_input(run("solve", path), "UTF-8")
+
+
+@pytest.mark.parametrize(
+    "start", [("0.5", "0.5"), ("10", "10"), ("1.5", "2")], ids=["interior", "outside", "notch"]
+)
+def test_start_not_on_boundary(tmp_path, start):
+    path = write(tmp_path, "u.json", {"vertices": U})
+    assert_bad_input(run("solve", path, "--start", *start, "--json"), "not on the boundary")
+
+
+@pytest.mark.parametrize("start", [("nan", "0"), ("0", "inf")], ids=["nan", "inf"])
+def test_start_not_finite(tmp_path, start):
+    path = write(tmp_path, "u.json", {"vertices": U})
+    assert_bad_input(run("solve", path, "--start", *start), "non-finite")
+
+
+@pytest.mark.parametrize(
+    "args,words",
+    [
+        (["--visibility", "weak"], ["--visibility", "weak"]),
+        (["--visibility", "RECT"], ["--visibility"]),
+        (["--algorithm", "fast"], ["--algorithm"]),
+        (["--start", "abc", "0"], ["--start"]),
+        (["--start", "0"], ["--start"]),
+        (["--bogus"], ["--bogus"]),
+    ],
+    ids=["visibility", "visibility_case", "algorithm", "start_not_number", "start_one", "bogus"],
+)
+def test_bad_options(tmp_path, args, words):
+    path = write(tmp_path, "u.json", {"vertices": U})
+    assert_bad_input(run("solve", path, *args), *words)
+
+
+@pytest.mark.parametrize("args", [[], ["solve"], ["frobnicate", "x"]], ids=["none", "no_file", "cmd"])
+def test_bad_command_line(args):
+    assert_bad_input(run(*args))
+
+
+def test_deeply_nested_json(tmp_path):
+    path = write(tmp_path, "deep.json", "[" * 100_000 + "]" * 100_000)
+    assert_bad_input(run("solve", path))
+
+
+@pytest.mark.parametrize("coordinates", [5, {"a": 1}], ids=["number", "object"])
+def test_geojson_coordinates_of_the_wrong_type(tmp_path, coordinates):
+    path = write(tmp_path, "bad.geojson", {"type": "Polygon", "coordinates": coordinates})
+    assert_bad_input(run("solve", path))
+
+
+def test_help_goes_to_stdout():
+    proc = run("solve", "--help")
+    assert proc.returncode == 0 and "--visibility" in proc.stdout and proc.stderr == ""
+
+
+def test_subprocess_runs_the_package_under_test(tmp_path):
+    # The command line in the subprocess is the same installed package this process imports.
+    proc = subprocess.run(
+        [sys.executable, "-c", "import orthowatch, sys; print(orthowatch.__file__)"],
+        capture_output=True, text=True, cwd=tmp_path, env={**os.environ}, timeout=60,
+    )
+    assert proc.returncode == 0
+    assert Path(proc.stdout.strip()).resolve() == Path(orthowatch.__file__).resolve()

@@ -1,0 +1,124 @@
+"""The installed CMake package: find_package(orthowatch 0.1) works from a fresh prefix, the
+exported target orthowatch::orthowatch carries the headers, and the version file rejects
+incompatible requests.
+
+The top-level project is configured and installed into a temporary prefix (with the C++ unit
+tests off), then tests/cmake_consumer is configured against that prefix only, built, and run.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+CONSUMER = Path(__file__).resolve().parent / "cmake_consumer"
+FIND_LINE = "find_package(orthowatch 0.1 REQUIRED)"
+
+
+def _env():
+    env = dict(os.environ)
+    # Only the temporary prefix may satisfy find_package: no user package registry, no
+    # inherited prefix paths.
+    for var in ("CMAKE_PREFIX_PATH", "orthowatch_DIR", "orthowatch_ROOT"):
+        env.pop(var, None)
+    return env
+
+
+def _run(cmd, **kw) -> subprocess.CompletedProcess:
+    proc = subprocess.run([str(c) for c in cmd], capture_output=True, text=True, env=_env(),
+                          timeout=600, **kw)
+    return proc
+
+
+def _check(cmd, **kw) -> subprocess.CompletedProcess:
+    proc = _run(cmd, **kw)
+    assert proc.returncode == 0, f"{' '.join(map(str, cmd))}\n{proc.stdout}\n{proc.stderr}"
+    return proc
+
+
+def _configure_consumer(source: Path, build: Path, prefix: Path) -> subprocess.CompletedProcess:
+    return _run([
+        "cmake", "-S", source, "-B", build,
+        f"-DCMAKE_PREFIX_PATH={prefix}",
+        "-DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF",
+        "-DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF",
+        "-DCMAKE_EXPORT_COMPILE_COMMANDS=ON",
+        "-DCMAKE_BUILD_TYPE=Release",
+    ])
+
+
+@pytest.fixture(scope="module")
+def prefix(tmp_path_factory) -> Path:
+    tmp = tmp_path_factory.mktemp("cmake_install")
+    build, prefix = tmp / "build", tmp / "prefix"
+    _check(["cmake", "-S", REPO, "-B", build, "-DORTHOWATCH_BUILD_TESTS=OFF",
+            f"-DCMAKE_INSTALL_PREFIX={prefix}"])
+    _check(["cmake", "--build", build])
+    _check(["cmake", "--install", build])
+    return prefix
+
+
+def test_install_layout(prefix):
+    assert (prefix / "include" / "orthowatch" / "orthowatch.hpp").is_file()
+    assert (prefix / "include" / "orthowatch" / "detail").is_dir()
+    configs = sorted(prefix.glob("*/cmake/orthowatch/orthowatchConfig.cmake"))
+    assert len(configs) == 1, configs
+    cmake_dir = configs[0].parent
+    for name in ("orthowatchConfigVersion.cmake", "orthowatchTargets.cmake"):
+        assert (cmake_dir / name).is_file()
+    assert 'PACKAGE_VERSION "0.1.0"' in (cmake_dir / "orthowatchConfigVersion.cmake").read_text()
+
+
+def test_consumer_builds_and_runs(prefix, tmp_path):
+    assert FIND_LINE in (CONSUMER / "CMakeLists.txt").read_text()
+    assert "orthowatch::orthowatch" in (CONSUMER / "CMakeLists.txt").read_text()
+    build = tmp_path / "consumer-build"
+    configure = _configure_consumer(CONSUMER, build, prefix)
+    assert configure.returncode == 0, configure.stdout + configure.stderr
+    _check(["cmake", "--build", build])
+
+    # The headers came from the installed prefix, not from the source tree.
+    commands = json.loads((build / "compile_commands.json").read_text())
+    (main_cmd,) = [c for c in commands if c["file"].endswith("main.cpp")]
+    text = main_cmd.get("command") or " ".join(main_cmd["arguments"])
+    assert str(prefix / "include") in text
+    assert str(REPO / "cpp" / "include") not in text
+
+    exe = build / "consumer"
+    assert exe.is_file()
+    proc = _run([exe])
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "2 points, 0 bends, length 1: (1, 1) (2, 1)" in proc.stdout
+
+
+@pytest.mark.parametrize("version", ["9.0", "0.2", "1"])
+def test_incompatible_version_is_rejected(prefix, tmp_path, version):
+    source = tmp_path / "consumer"
+    shutil.copytree(CONSUMER, source)
+    cmakelists = source / "CMakeLists.txt"
+    text = cmakelists.read_text()
+    assert FIND_LINE in text
+    cmakelists.write_text(text.replace(FIND_LINE, f"find_package(orthowatch {version} REQUIRED)"))
+    proc = _configure_consumer(source, tmp_path / "build", prefix)
+    assert proc.returncode != 0
+    out = proc.stdout + proc.stderr
+    # It failed because of the version (the package itself was found), not for another reason.
+    assert f'requested version "{version}"' in out, out
+    assert "0.1.0" in out, out
+
+
+def test_compatible_version_requests_are_accepted(prefix, tmp_path):
+    for i, version in enumerate(["0.1.0", "0.1", "0.1.0 EXACT"]):
+        source = tmp_path / f"consumer{i}"
+        shutil.copytree(CONSUMER, source)
+        cmakelists = source / "CMakeLists.txt"
+        cmakelists.write_text(cmakelists.read_text().replace(
+            FIND_LINE, f"find_package(orthowatch {version} REQUIRED)"))
+        proc = _configure_consumer(source, tmp_path / f"build{i}", prefix)
+        assert proc.returncode == 0, (version, proc.stdout + proc.stderr)

@@ -8,6 +8,9 @@ if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR AND NOT SKBUILD)
   set(_ow_top_level ON)
 endif()
 option(ORTHOWATCH_BUILD_TESTS "Build the C++ unit tests" ${_ow_top_level})
+# The exact verifier needs CGAL (Debian: libcgal-dev). With the default ON a missing CGAL is a
+# configure error; OFF builds everything else and orthowatch.verify raises a clear error.
+option(ORTHOWATCH_WITH_CGAL "Build the CGAL-based exact verifier (GPL-3.0-or-later)" ON)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -20,14 +23,29 @@ target_include_directories(orthowatch INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(orthowatch INTERFACE cxx_std_17)
 
-# --- the Python extension ---------------------------------------------------------------------
+# --- the exact verifier (links CGAL, GPL-3.0-or-later) -----------------------------------------
+if(ORTHOWATCH_WITH_CGAL)
+  find_package(CGAL REQUIRED)
+  add_library(orthowatch_verify INTERFACE)
+  add_library(orthowatch::verify ALIAS orthowatch_verify)
+  set_target_properties(orthowatch_verify PROPERTIES EXPORT_NAME verify)
+  target_link_libraries(orthowatch_verify INTERFACE orthowatch::orthowatch CGAL::CGAL)
+endif()
+
+# --- the Python extensions ---------------------------------------------------------------------
 if(SKBUILD)
   set(PYBIND11_FINDPYTHON ON)
   find_package(pybind11 CONFIG REQUIRED)
   pybind11_add_module(_core MODULE bindings/module.cpp)
   target_link_libraries(_core PRIVATE orthowatch::orthowatch)
-  target_compile_definitions(_core PRIVATE ORTHOWATCH_PY_VERSION="${SKBUILD_PROJECT_VERSION}")
-  install(TARGETS _core DESTINATION orthowatch)
+  pybind11_add_module(_verify MODULE bindings/verify_module.cpp)
+  if(ORTHOWATCH_WITH_CGAL)
+    target_link_libraries(_verify PRIVATE orthowatch::verify)
+  else()
+    target_link_libraries(_verify PRIVATE orthowatch::orthowatch)
+    target_compile_definitions(_verify PRIVATE ORTHOWATCH_NO_CGAL)
+  endif()
+  install(TARGETS _core _verify DESTINATION orthowatch)
 endif()
 
 # --- install + export so that find_package(orthowatch) works --------------------------------
@@ -36,6 +54,11 @@ if(NOT SKBUILD)
   install(DIRECTORY cpp/include/orthowatch DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(EXPORT orthowatchTargets NAMESPACE orthowatch::
           DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orthowatch)
+  if(ORTHOWATCH_WITH_CGAL)
+    install(TARGETS orthowatch_verify EXPORT orthowatchVerifyTargets)
+    install(EXPORT orthowatchVerifyTargets NAMESPACE orthowatch::
+            DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orthowatch)
+  endif()
   configure_package_config_file(cmake/orthowatchConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/orthowatchConfig.cmake
     INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orthowatch)

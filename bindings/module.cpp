@@ -10,41 +10,16 @@
 #include <string>
 #include <tuple>
 
+#include <orthowatch/decomposition.hpp>
 #include <orthowatch/orthowatch.hpp>
+
+#include "errors.hpp"
 
 namespace py = pybind11;
 
 namespace {
 
 using vertex_array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
-// Raises the Python class `name` of orthowatch._errors with message and optional attributes.
-void raise_python(const char* name, const char* message, py::dict attributes = {}) {
-  py::object cls = py::module_::import("orthowatch._errors").attr(name);
-  py::object exc = cls(message);
-  for (auto item : attributes) py::setattr(exc, item.first, item.second);
-  PyErr_SetObject(cls.ptr(), exc.ptr());
-}
-
-void translate_errors(std::exception_ptr p) {
-  try {
-    if (p) std::rethrow_exception(p);
-  } catch (const orthowatch::invalid_polygon_error& e) {
-    py::dict attrs;
-    attrs["defect"] = orthowatch::defect_name(e.which());
-    attrs["vertex"] = e.vertex() == orthowatch::invalid_polygon_error::no_vertex
-                          ? py::object(py::none())
-                          : py::object(py::int_(e.vertex()));
-    const bool monotone = dynamic_cast<const orthowatch::not_monotone_error*>(&e) != nullptr;
-    raise_python(monotone ? "NotMonotoneError" : "InvalidPolygonError", e.what(), attrs);
-  } catch (const orthowatch::invalid_start_error& e) {
-    raise_python("InvalidStartError", e.what());
-  } catch (const orthowatch::invalid_argument_error& e) {
-    raise_python("InvalidArgumentError", e.what());
-  } catch (const orthowatch::error& e) {
-    raise_python("OrthowatchError", e.what());
-  }
-}
 
 struct solve_result {
   orthowatch::route route;
@@ -97,11 +72,55 @@ py::tuple solve_timed(const vertex_array& vertices, const std::string& visibilit
                         res.seconds);
 }
 
+// Validates a polygon the way solve does (x_monotone) or as any simple orthogonal polygon.
+void validate(const vertex_array& vertices, bool x_monotone) {
+  if (vertices.ndim() != 2 || vertices.shape(1) != 2)
+    throw orthowatch::invalid_argument_error("vertices must be an (n, 2) array");
+  const double* xy = vertices.data();
+  const auto n = static_cast<std::size_t>(vertices.shape(0));
+  py::gil_scoped_release no_gil;
+  const orthowatch::ring r = orthowatch::ring::from_xy(xy, n);
+  if (x_monotone) {
+    orthowatch::for_each_slab(r, [](double, double, double, double) {});
+  } else if (auto contact = orthowatch::detail::find_self_contact(r)) {
+    throw orthowatch::detail::self_intersection_error(r, *contact);
+  }
+}
+
+// The vertical decomposition of a simple orthogonal polygon: cells as an (m, 4) array of
+// x_left, x_right, y_bottom, y_top, and for each cell the indices of its right neighbours.
+py::tuple decompose(const vertex_array& vertices) {
+  if (vertices.ndim() != 2 || vertices.shape(1) != 2)
+    throw orthowatch::invalid_argument_error("vertices must be an (n, 2) array");
+  const double* xy = vertices.data();
+  const auto n = static_cast<std::size_t>(vertices.shape(0));
+  std::optional<orthowatch::vertical_decomposition> d;
+  {
+    py::gil_scoped_release no_gil;
+    const orthowatch::ring r = orthowatch::ring::from_xy(xy, n);
+    if (auto contact = orthowatch::detail::find_self_contact(r))
+      throw orthowatch::detail::self_intersection_error(r, *contact);
+    d.emplace(r);
+  }
+  const auto& cells = d->cells();
+  py::array_t<double> out({static_cast<py::ssize_t>(cells.size()), py::ssize_t{4}});
+  auto m = out.mutable_unchecked<2>();
+  py::list right;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    m(i, 0) = cells[i].x_left;
+    m(i, 1) = cells[i].x_right;
+    m(i, 2) = cells[i].y_bottom;
+    m(i, 3) = cells[i].y_top;
+    right.append(py::cast(d->right_of(i)));
+  }
+  return py::make_tuple(out, right);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "orthowatch compiled core (use the orthowatch package, not this module)";
-  py::register_exception_translator(&translate_errors);
+  py::register_exception_translator(&orthowatch_bindings::translate_errors);
   m.attr("version") = orthowatch::version;
   m.def("solve", &solve, py::arg("vertices"), py::arg("visibility"), py::arg("algorithm"),
         py::arg("start") = py::none(),
@@ -109,4 +128,10 @@ PYBIND11_MODULE(_core, m) {
   m.def("solve_timed", &solve_timed, py::arg("vertices"), py::arg("visibility"),
         py::arg("algorithm"), py::arg("start") = py::none(),
         "Like solve, and also the seconds spent in the C++ core alone.");
+  m.def("validate", &validate, py::arg("vertices"), py::arg("x_monotone"),
+        "Raise the error solve would raise for these vertices (x_monotone) or that any simple "
+        "orthogonal polygon check raises.");
+  m.def("vertical_decomposition", &decompose, py::arg("vertices"),
+        "Cells (m, 4) = x_left, x_right, y_bottom, y_top and right neighbours of a simple "
+        "orthogonal polygon.");
 }

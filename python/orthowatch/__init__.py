@@ -17,26 +17,32 @@ from ._core import version as _core_version
 from ._errors import (
     InvalidArgumentError,
     InvalidPolygonError,
+    InvalidRouteError,
     InvalidStartError,
     NotMonotoneError,
     OrthowatchError,
 )
 from ._generate import generate
+from ._verify_api import Coverage, as_route_array, verify
 
 __version__ = "0.1.0"
 assert __version__ == _core_version, "the compiled core and the Python layer disagree on version"
 
 __all__ = [
     "ALGORITHMS",
+    "Coverage",
     "VISIBILITY_MODELS",
     "InvalidArgumentError",
     "InvalidPolygonError",
+    "InvalidRouteError",
     "InvalidStartError",
     "NotMonotoneError",
     "OrthowatchError",
     "Route",
+    "as_route_array",
     "as_vertex_array",
     "generate",
     "reference",
     "solve",
+    "verify",
 ]

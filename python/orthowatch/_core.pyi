@@ -1,6 +1,6 @@
 """Type stubs for the compiled module orthowatch._core."""
 
-from typing import Optional, Tuple
+from typing import List, Optional, Tuple
 
 import numpy as np
 import numpy.typing as npt
@@ -19,3 +19,7 @@ def solve_timed(
     algorithm: str,
     start: Optional[Tuple[float, float]] = None,
 ) -> Tuple[npt.NDArray[np.float64], int, float, float]: ...
+def validate(vertices: npt.NDArray[np.float64], x_monotone: bool) -> None: ...
+def vertical_decomposition(
+    vertices: npt.NDArray[np.float64],
+) -> Tuple[npt.NDArray[np.float64], List[List[int]]]: ...

@@ -38,6 +38,13 @@ class InvalidStartError(OrthowatchError, ValueError):
     """The fixed variant's start point is not a finite point on the boundary of P."""
 
 
+class InvalidRouteError(OrthowatchError, ValueError):
+    """A route that is not a route in P: no points, a non-finite coordinate, a diagonal segment,
+    or a point or segment outside P. ``index`` is the offending route point (None if none)."""
+
+    index: Optional[int] = None
+
+
 class InvalidArgumentError(OrthowatchError, ValueError):
     """An option or argument that orthowatch cannot use (unknown model, wrong array shape...)."""
 
@@ -47,5 +54,6 @@ __all__ = [
     "InvalidPolygonError",
     "NotMonotoneError",
     "InvalidStartError",
+    "InvalidRouteError",
     "InvalidArgumentError",
 ]

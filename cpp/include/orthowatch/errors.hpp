@@ -68,6 +68,18 @@ class invalid_start_error : public error {
   using error::error;
 };
 
+// A route that is not a valid route in P: empty, non-finite, diagonal, or leaving P.
+class invalid_route_error : public error {
+ public:
+  static constexpr std::size_t no_point = static_cast<std::size_t>(-1);
+  invalid_route_error(std::size_t point_index, const std::string& what)
+      : error(what), index_(point_index) {}
+  std::size_t index() const noexcept { return index_; }  // route point, or no_point
+
+ private:
+  std::size_t index_;
+};
+
 // An option that does not name a known visibility model or algorithm.
 class invalid_argument_error : public error {
  public:

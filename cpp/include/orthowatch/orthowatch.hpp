@@ -33,12 +33,6 @@ enum class algorithm { paper };
 
 inline const char* algorithm_name(algorithm a) { return a == algorithm::paper ? "paper" : "?"; }
 
-inline visibility parse_visibility(const std::string& name) {
-  if (name == "rect") return visibility::rect;
-  if (name == "axis") return visibility::axis;
-  throw invalid_argument_error("unknown visibility model '" + name + "' (expected 'rect' or 'axis')");
-}
-
 inline algorithm parse_algorithm(const std::string& name) {
   if (name == "paper") return algorithm::paper;
   throw invalid_argument_error("unknown algorithm '" + name + "' (expected 'paper')");

@@ -3,10 +3,12 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "detail/exact_sum.hpp"
+#include "errors.hpp"
 #include "polygon.hpp"
 
 namespace orthowatch {
@@ -14,6 +16,12 @@ namespace orthowatch {
 enum class visibility { rect, axis };
 
 inline const char* visibility_name(visibility v) { return v == visibility::rect ? "rect" : "axis"; }
+
+inline visibility parse_visibility(const std::string& name) {
+  if (name == "rect") return visibility::rect;
+  if (name == "axis") return visibility::axis;
+  throw invalid_argument_error("unknown visibility model '" + name + "' (expected 'rect' or 'axis')");
+}
 
 // A route as returned: no repeated consecutive points and no middle point where the direction
 // continues, so every middle point is a bend (a 90-degree turn or a U-turn).

@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// orthowatch._verify — the exact coverage verifier (CGAL). Built without CGAL (CMake option
+// ORTHOWATCH_WITH_CGAL=OFF) every function raises OrthowatchError saying so.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <string>
+#include <vector>
+
+#include "errors.hpp"
+
+#ifndef ORTHOWATCH_NO_CGAL
+#include <CGAL/Polygon_2_algorithms.h>
+
+#include <orthowatch/verify.hpp>
+#endif
+
+namespace py = pybind11;
+
+namespace {
+
+using coordinate_array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+const double* checked_xy(const coordinate_array& a, const char* what) {
+  if (a.ndim() != 2 || a.shape(1) != 2)
+    throw orthowatch::invalid_argument_error(std::string(what) + " must be an (n, 2) array");
+  return a.data();
+}
+
+#ifdef ORTHOWATCH_NO_CGAL
+
+[[noreturn]] void unavailable() {
+  throw orthowatch::error(
+      "orthowatch was built without CGAL (ORTHOWATCH_WITH_CGAL=OFF): exact verification is "
+      "unavailable; rebuild with Debian's libcgal-dev installed");
+}
+py::tuple verify(const coordinate_array&, const coordinate_array&, const std::string&) {
+  unavailable();
+}
+bool cgal_is_simple(const coordinate_array&) { unavailable(); }
+int cgal_orientation(const coordinate_array&) { unavailable(); }
+constexpr bool available = false;
+
+#else
+
+constexpr bool available = true;
+
+py::array_t<double> ring_array(const orthowatch::cgal::polygon& poly) {
+  py::array_t<double> out({static_cast<py::ssize_t>(poly.size()), py::ssize_t{2}});
+  auto m = out.mutable_unchecked<2>();
+  py::ssize_t i = 0;
+  for (const auto& p : poly.vertices()) {
+    // Vertices of the uncovered region are intersections of input coordinate lines: exact doubles.
+    m(i, 0) = CGAL::to_double(p.x());
+    m(i, 1) = CGAL::to_double(p.y());
+    ++i;
+  }
+  return out;
+}
+
+// Returns (covers, [[outer, hole, ...], ...], area as "p/q", witness as ("p/q", "p/q") or None).
+py::tuple verify(const coordinate_array& polygon, const coordinate_array& route,
+                 const std::string& visibility) {
+  const double* pxy = checked_xy(polygon, "polygon vertices");
+  const double* rxy = checked_xy(route, "route points");
+  const auto n = static_cast<std::size_t>(polygon.shape(0));
+  const auto k = static_cast<std::size_t>(route.shape(0));
+  const orthowatch::visibility model = orthowatch::parse_visibility(visibility);
+  orthowatch::coverage result;
+  {
+    py::gil_scoped_release no_gil;
+    const orthowatch::ring r = orthowatch::simple_orthogonal_ring(pxy, n);
+    std::vector<orthowatch::point> pts(k);
+    for (std::size_t i = 0; i < k; ++i) pts[i] = {rxy[2 * i], rxy[2 * i + 1]};
+    result = orthowatch::verify(r, pts, model);
+  }
+  py::list pieces;
+  for (const auto& piece : result.uncovered) {
+    py::list rings;
+    rings.append(ring_array(piece.outer_boundary()));
+    for (auto h = piece.holes_begin(); h != piece.holes_end(); ++h) rings.append(ring_array(*h));
+    pieces.append(rings);
+  }
+  py::object witness = py::none();
+  if (result.witness)
+    witness = py::make_tuple(orthowatch::exact_text(result.witness->x()),
+                             orthowatch::exact_text(result.witness->y()));
+  return py::make_tuple(result.covers, pieces, orthowatch::exact_text(result.uncovered_area),
+                        witness);
+}
+
+std::vector<orthowatch::cgal::point> cgal_points(const coordinate_array& a) {
+  const double* xy = checked_xy(a, "vertices");
+  std::vector<orthowatch::cgal::point> pts;
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) pts.emplace_back(xy[2 * i], xy[2 * i + 1]);
+  return pts;
+}
+
+bool cgal_is_simple(const coordinate_array& a) {
+  const auto pts = cgal_points(a);
+  return CGAL::is_simple_2(pts.begin(), pts.end(), orthowatch::cgal::kernel());
+}
+
+int cgal_orientation(const coordinate_array& a) {
+  const auto pts = cgal_points(a);
+  return static_cast<int>(CGAL::orientation_2(pts.begin(), pts.end(), orthowatch::cgal::kernel()));
+}
+
+#endif
+
+}  // namespace
+
+PYBIND11_MODULE(_verify, m) {
+  m.doc() = "orthowatch exact verifier (CGAL; GPL-3.0-or-later). Use orthowatch.verify.";
+  py::register_exception_translator(&orthowatch_bindings::translate_errors);
+  m.attr("available") = available;
+  m.def("verify", &verify, py::arg("polygon"), py::arg("route"), py::arg("visibility"),
+        "Exact coverage check: (covers, uncovered rings, area 'p/q', witness or None).");
+  m.def("cgal_is_simple", &cgal_is_simple, py::arg("vertices"),
+        "CGAL::is_simple_2 on the vertices as given.");
+  m.def("cgal_orientation", &cgal_orientation, py::arg("vertices"),
+        "CGAL::orientation_2 (1 counter-clockwise, -1 clockwise, 0 collinear).");
+}

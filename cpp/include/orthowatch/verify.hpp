@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// orthowatch — exact coverage verification of any orthogonal route in any simple orthogonal
+// polygon, with CGAL's exact kernel and Boolean set operations (target orthowatch::verify).
+//
+// The seen region is built as orthogonal polygons by visibility.hpp (the derivation is there and
+// in docs/verify.md); here it is joined into one Polygon_set_2 (aggregated join) and subtracted
+// from P. All coordinates involved are input coordinates, held exactly by Epeck.
+#pragma once
+
+#include <CGAL/Boolean_set_operations_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_set_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
+
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "polygon.hpp"
+#include "slabs.hpp"
+#include "visibility.hpp"
+
+namespace orthowatch {
+
+namespace cgal {
+using kernel = CGAL::Epeck;
+using number = kernel::FT;
+using point = kernel::Point_2;
+using polygon = CGAL::Polygon_2<kernel>;
+using polygon_with_holes = CGAL::Polygon_with_holes_2<kernel>;
+using polygon_set = CGAL::Polygon_set_2<kernel>;
+}  // namespace cgal
+
+// An exact rational as text "p/q" (or "p"), for callers without CGAL's number types.
+inline std::string exact_text(const cgal::number& v) {
+  std::ostringstream s;
+  s << CGAL::exact(v);
+  return s.str();
+}
+
+struct coverage {
+  bool covers = false;
+  std::vector<cgal::polygon_with_holes> uncovered;  // P minus the seen region (regularised)
+  cgal::number uncovered_area = 0;
+  std::optional<cgal::point> witness;  // a point of P that no route point sees
+};
+
+namespace detail {
+
+inline cgal::polygon to_cgal(const orthogonal_polygon& poly) {
+  cgal::polygon out;
+  for (const point& p : poly) out.push_back(cgal::point(p.x, p.y));
+  if (out.is_clockwise_oriented()) out.reverse_orientation();
+  return out;
+}
+
+inline cgal::polygon to_cgal(const ring& r) {
+  cgal::polygon out;
+  for (std::size_t i = 0; i < r.size(); ++i) out.push_back(cgal::point(r[i].x, r[i].y));
+  if (out.is_clockwise_oriented()) out.reverse_orientation();
+  return out;
+}
+
+inline cgal::number area_of(const cgal::polygon_with_holes& p) {
+  cgal::number a = p.outer_boundary().area();
+  for (auto h = p.holes_begin(); h != p.holes_end(); ++h) a += h->area();  // holes are clockwise
+  return a;
+}
+
+// A point in the interior of the uncovered region, off every polygon, route and region
+// coordinate line: such a point lies in an open cell of the grid of all those lines, where
+// coverage is constant, so it is unseen indeed. It is the lowest-leftmost vertex of an outer
+// boundary (a convex corner, interior up and right) moved half way to the next coordinates.
+inline cgal::point interior_witness(const cgal::polygon_with_holes& piece,
+                                    const std::vector<cgal::number>& xs,
+                                    const std::vector<cgal::number>& ys) {
+  const cgal::polygon& outer = piece.outer_boundary();
+  cgal::point v = *outer.vertices_begin();
+  for (const cgal::point& p : outer.vertices())
+    if (p.x() < v.x() || (p.x() == v.x() && p.y() < v.y())) v = p;
+  std::optional<cgal::number> next_x, next_y;
+  auto consider = [&](const cgal::number& x, const cgal::number& y) {
+    if (x > v.x() && (!next_x || x < *next_x)) next_x = x;
+    if (y > v.y() && (!next_y || y < *next_y)) next_y = y;
+  };
+  for (const cgal::point& p : outer.vertices()) consider(p.x(), p.y());
+  for (auto h = piece.holes_begin(); h != piece.holes_end(); ++h)
+    for (const cgal::point& p : h->vertices()) consider(p.x(), p.y());
+  for (const auto& x : xs) consider(x, v.y());
+  for (const auto& y : ys) consider(v.x(), y);
+  return cgal::point((v.x() + *next_x) / 2, (v.y() + *next_y) / 2);
+}
+
+}  // namespace detail
+
+// Checks exactly whether `route` covers the simple orthogonal polygon `r` under `model`.
+// Throws invalid_route_error for a route that is not a route in P.
+inline coverage verify(const ring& r, const std::vector<point>& route, visibility model) {
+  const seen_region seen(r, route, model);
+  cgal::polygon_set seen_set;
+  std::vector<cgal::polygon> parts;
+  parts.reserve(seen.polygons().size());
+  for (const auto& poly : seen.polygons()) parts.push_back(detail::to_cgal(poly));
+  seen_set.join(parts.begin(), parts.end());  // one aggregated union
+
+  cgal::polygon_set rest(detail::to_cgal(r));
+  rest.difference(seen_set);
+  coverage out;
+  rest.polygons_with_holes(std::back_inserter(out.uncovered));
+  out.covers = out.uncovered.empty();
+  for (const auto& piece : out.uncovered) out.uncovered_area += detail::area_of(piece);
+  if (!out.covers) {
+    std::vector<cgal::number> xs, ys;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      xs.emplace_back(r[i].x);
+      ys.emplace_back(r[i].y);
+    }
+    for (const point& p : route) {
+      xs.emplace_back(p.x);
+      ys.emplace_back(p.y);
+    }
+    out.witness = detail::interior_witness(out.uncovered.front(), xs, ys);
+  }
+  return out;
+}
+
+// Validates any simple orthogonal polygon (not only x-monotone) as orthowatch does: normalisation,
+// then the O(n log n) simplicity sweep.
+inline ring simple_orthogonal_ring(const double* xy, std::size_t n) {
+  ring r = ring::from_xy(xy, n);
+  if (auto contact = detail::find_self_contact(r)) throw detail::self_intersection_error(r, *contact);
+  return r;
+}
+
+}  // namespace orthowatch

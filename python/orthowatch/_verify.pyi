@@ -1,0 +1,16 @@
+"""Type stubs for the compiled module orthowatch._verify (CGAL; GPL-3.0-or-later)."""
+
+from typing import List, Optional, Tuple
+
+import numpy as np
+import numpy.typing as npt
+
+available: bool
+
+def verify(
+    polygon: npt.NDArray[np.float64],
+    route: npt.NDArray[np.float64],
+    visibility: str,
+) -> Tuple[bool, List[List[npt.NDArray[np.float64]]], str, Optional[Tuple[str, str]]]: ...
+def cgal_is_simple(vertices: npt.NDArray[np.float64]) -> bool: ...
+def cgal_orientation(vertices: npt.NDArray[np.float64]) -> int: ...

@@ -1,0 +1,100 @@
+"""orthowatch.verify: exact coverage checking of any route in any simple orthogonal polygon."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Any, List, Mapping, Optional, Tuple
+
+import numpy as np
+
+from . import _verify
+from ._api import VISIBILITY_MODELS, PolygonLike, Route, _check_option, _exact_float64, as_vertex_array
+from ._errors import InvalidArgumentError
+
+RouteLike = Any  # Route, (k, 2) array-like, (x, y), shapely LineString/Point, GeoJSON, {"route": ...}
+
+
+@dataclass(frozen=True)
+class Coverage:
+    """The exact answer of :func:`verify`.
+
+    ``covers``: every point of P is seen by some route point. ``uncovered``: P minus the seen
+    region, as GeoJSON-like Polygon dicts (closed rings, outer counter-clockwise; feed them to
+    ``shapely.geometry.shape``). ``uncovered_area``: its exact area. ``witness``: a point of P no
+    route point sees (exact rationals), None when covered.
+    """
+
+    covers: bool
+    uncovered: List[dict]
+    uncovered_area: Fraction
+    witness: Optional[Tuple[Fraction, Fraction]]
+    visibility: str
+
+    @property
+    def __geo_interface__(self) -> dict:
+        return {"type": "MultiPolygon", "coordinates": [p["coordinates"] for p in self.uncovered]}
+
+
+def _route_coordinates(route: RouteLike) -> Any:
+    """The route's point list from any of the accepted forms."""
+    if isinstance(route, Route):
+        return route.points
+    if hasattr(route, "__geo_interface__") and not isinstance(route, np.ndarray):
+        route = route.__geo_interface__
+    if isinstance(route, Mapping):
+        if "route" in route:
+            return route["route"]
+        kind = route.get("type")
+        if kind == "Feature" and isinstance(route.get("geometry"), Mapping):
+            return _route_coordinates(route["geometry"])
+        if kind == "LineString":
+            return route.get("coordinates")
+        if kind == "Point":
+            return [route.get("coordinates")]
+        raise InvalidArgumentError(
+            f"expected a GeoJSON LineString/Point or a mapping with 'route'; got type {kind!r}"
+        )
+    return route
+
+
+def as_route_array(route: RouteLike) -> np.ndarray:
+    """The route's points as a C-contiguous (k, 2) float64 array (exact; see as_vertex_array)."""
+    coords = _route_coordinates(route)
+    try:
+        arr = coords if isinstance(coords, np.ndarray) else np.asarray(coords, dtype=object)
+    except (TypeError, ValueError) as exc:
+        raise InvalidArgumentError(f"cannot read route points: {exc}") from None
+    if arr.ndim == 1 and arr.shape == (2,):
+        arr = arr.reshape(1, 2)  # a single point (x, y)
+    if arr.ndim != 2 or arr.shape[1] != 2:
+        raise InvalidArgumentError(f"route points must have shape (k, 2), got {arr.shape}")
+    return np.ascontiguousarray(_exact_float64(arr))
+
+
+def _geojson_polygon(rings: List[np.ndarray]) -> dict:
+    closed = [[*map(tuple, r.tolist()), tuple(r[0].tolist())] for r in rings]
+    return {"type": "Polygon", "coordinates": closed}
+
+
+def verify(polygon: PolygonLike, route: RouteLike, *, visibility: str = "rect") -> Coverage:
+    """Checks exactly whether ``route`` covers ``polygon`` under ``visibility``.
+
+    ``polygon`` is any simple orthogonal polygon (not only x-monotone), in the forms
+    :func:`orthowatch.solve` accepts. ``route`` is a :class:`Route`, a (k, 2) array-like of
+    points (consecutive points axis-parallel; one point is a route), a shapely LineString/Point,
+    a GeoJSON LineString/Point/Feature, or ``{"route": [...]}`` (``orthowatch solve --json``
+    output). Raises InvalidPolygonError, InvalidRouteError (empty, diagonal, or leaving P) or
+    InvalidArgumentError.
+    """
+    _check_option("visibility", visibility, VISIBILITY_MODELS)
+    vertices = as_vertex_array(polygon)
+    points = as_route_array(route)
+    covers, pieces, area, witness = _verify.verify(vertices, points, visibility)
+    return Coverage(
+        covers=bool(covers),
+        uncovered=[_geojson_polygon(rings) for rings in pieces],
+        uncovered_area=Fraction(area),
+        witness=None if witness is None else (Fraction(witness[0]), Fraction(witness[1])),
+        visibility=visibility,
+    )

@@ -3,7 +3,8 @@
 The sweeps are sized by the environment variable ORTHOWATCH_SWEEP: "sample" (default, what CI
 runs) or "full" (the documented full run; see README). Helpers here never call the solver's
 internals: they compare the public C++ route (orthowatch.solve) with the independent reference
-(orthowatch.reference) and with the exact brute-force checker (brute_coverage).
+(orthowatch.reference), and check coverage with both exact checkers: orthowatch.verify (CGAL) and
+the brute force (brute_coverage).
 """
 
 from __future__ import annotations
@@ -64,8 +65,11 @@ def assert_same_as_reference(vertices, visibility: str, start=None) -> orthowatc
 
 
 def assert_covers(vertices, route: orthowatch.Route) -> None:
-    """The exact checker, which shares no code with the solver, accepts the route."""
+    """Both exact checkers accept the route: the CGAL verifier (orthowatch.verify) and the
+    brute force, which shares no code with the solver."""
     points = route.points.tolist()
+    coverage = orthowatch.verify(vertices, route, visibility=route.visibility)
+    assert coverage.covers, (vertices.tolist(), points, route.visibility, coverage.witness)
     witness = brute_coverage.uncovered_witness(vertices.tolist(), points, route.visibility)
     assert witness is None, (vertices.tolist(), points, route.visibility, witness)
     if route.bends or len(points) > 1:

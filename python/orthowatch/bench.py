@@ -12,6 +12,10 @@ size's own):
 
 Times are the minimum over repeats. Targets (issue 2): ratio <= 10 and py/cpp <= 1.3 for
 n >= 10^5; ns/vertex flat within 2x from 10^4 to 10^7.
+
+``python -m orthowatch.bench --verify`` prints instead, for n = 10^2 ... 10^5, the time of
+``orthowatch.verify`` (exact, CGAL) on the paper's route under both models (target: <= 2 s at
+10^4 vertices, near-linear growth), with the route's size and time per vertex.
 """
 
 from __future__ import annotations
@@ -82,13 +86,37 @@ HEADER = (
 )
 
 
+VERIFY_SIZES = [10**2, 10**3, 10**4, 10**5]
+
+
+def verify_table(sizes: List[int]) -> None:
+    from . import solve, verify
+    from ._generate import generate
+
+    print("orthowatch.bench --verify: orthowatch.verify on the paper's route (one run each)")
+    print(f"{'n':>8} {'model':>6} {'route pts':>10} {'verify s':>10} {'us/vertex':>10} {'covers':>7}")
+    for n in sizes:
+        vertices = np.ascontiguousarray(generate(_even_vertex_count(n), seed=n), dtype=np.float64)
+        for model in ("rect", "axis"):
+            route = solve(vertices, visibility=model)
+            t0 = time.perf_counter()
+            coverage = verify(vertices, route, visibility=model)
+            seconds = time.perf_counter() - t0
+            print(f"{len(vertices):>8d} {model:>6} {len(route.points):>10d} {seconds:>10.3f} "
+                  f"{seconds / len(vertices) * 1e6:>10.2f} {str(coverage.covers):>7}", flush=True)
+
+
 def main(argv: List[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m orthowatch.bench")
     parser.add_argument("--sizes", type=int, nargs="+", default=DEFAULT_SIZES)
     parser.add_argument("--repeat", type=int, default=7)
     parser.add_argument("--visibility", choices=("rect", "axis"), default="rect")
+    parser.add_argument("--verify", action="store_true", help="benchmark orthowatch.verify")
     parser.add_argument("--one", type=int, help=argparse.SUPPRESS)  # child process mode
     args = parser.parse_args(argv)
+    if args.verify:
+        verify_table(args.sizes if args.sizes != DEFAULT_SIZES else VERIFY_SIZES)
+        return 0
     if args.one is not None:
         print(json.dumps(measure_one(args.one, args.repeat, args.visibility)))
         return 0

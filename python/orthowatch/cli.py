@@ -1,9 +1,12 @@
 """The ``orthowatch`` command line.
 
     orthowatch solve FILE [--visibility rect|axis] [--algorithm paper] [--start X Y] [--json]
+    orthowatch verify POLYGON_FILE ROUTE_FILE [--visibility rect|axis] [--json]
 
-FILE is JSON ``{"vertices": [[x, y], ...]}`` or a GeoJSON Polygon / Feature; ``-`` reads stdin.
-Bad input prints one line on stderr and exits with status 2.
+A polygon file is JSON ``{"vertices": [[x, y], ...]}`` or a GeoJSON Polygon / Feature; a route
+file is JSON ``{"route": [[x, y], ...]}`` (``solve --json`` output as is) or a GeoJSON
+LineString / Point / Feature; ``-`` reads stdin. ``verify`` exits with status 0 whether or not the
+route covers. Bad input prints one line on stderr and exits with status 2.
 """
 
 from __future__ import annotations
@@ -11,11 +14,13 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from fractions import Fraction
 from typing import Any, List, NoReturn, Optional, Sequence
 
 from . import __version__
 from ._api import ALGORITHMS, VISIBILITY_MODELS, Route, solve
 from ._errors import OrthowatchError
+from ._verify_api import Coverage, verify
 
 EXIT_BAD_INPUT = 2
 
@@ -39,6 +44,11 @@ def _build_parser() -> argparse.ArgumentParser:
     solve_cmd.add_argument("--algorithm", choices=ALGORITHMS, default="paper")
     solve_cmd.add_argument("--start", nargs=2, type=float, metavar=("X", "Y"))
     solve_cmd.add_argument("--json", action="store_true", help="print one JSON object")
+    verify_cmd = commands.add_parser("verify", help="check exactly whether a route covers")
+    verify_cmd.add_argument("polygon_file", help="polygon JSON or GeoJSON file, '-' for stdin")
+    verify_cmd.add_argument("route_file", help="route JSON or GeoJSON file, '-' for stdin")
+    verify_cmd.add_argument("--visibility", choices=VISIBILITY_MODELS, default="rect")
+    verify_cmd.add_argument("--json", action="store_true", help="print one JSON object")
     return parser
 
 
@@ -80,19 +90,62 @@ def _route_summary(route: Route) -> str:
     )
 
 
-def _run_solve(args: argparse.Namespace) -> None:
-    data = _read_json(args.file)
+def _read_object(path: str, what: str) -> dict:
+    data = _read_json(path)
     if not isinstance(data, dict):
-        raise _InputError(f"{args.file}: expected a JSON object with 'vertices' or GeoJSON")
+        raise _InputError(f"{path}: expected a JSON object with {what} or GeoJSON")
+    return data
+
+
+def _run_solve(args: argparse.Namespace) -> None:
+    data = _read_object(args.file, "'vertices'")
     route = solve(data, visibility=args.visibility, algorithm=args.algorithm, start=args.start)
     print(json.dumps(_route_json(route)) if args.json else _route_summary(route))
+
+
+def _exact_number(v: Fraction) -> Any:
+    """The exact rational as a JSON number: an int when integral, else the nearest float."""
+    return int(v) if v.denominator == 1 else float(v)
+
+
+def _coverage_json(c: Coverage) -> dict:
+    return {
+        "covers": c.covers,
+        "uncovered_area": _exact_number(c.uncovered_area),
+        "uncovered": [
+            {"type": "Polygon",
+             "coordinates": [[[_number(x), _number(y)] for x, y in ring] for ring in p["coordinates"]]}
+            for p in c.uncovered
+        ],
+        "witness": None if c.witness is None else [_exact_number(v) for v in c.witness],
+    }
+
+
+def _coverage_summary(c: Coverage) -> str:
+    if c.covers:
+        return f"the route covers the polygon ({c.visibility} visibility)"
+    x, y = c.witness if c.witness is not None else (Fraction(0), Fraction(0))
+    return (
+        f"the route does NOT cover the polygon ({c.visibility} visibility): "
+        f"{len(c.uncovered)} uncovered piece(s), area {c.uncovered_area}, "
+        f"e.g. the point ({x}, {y}) is unseen"
+    )
+
+
+def _run_verify(args: argparse.Namespace) -> None:
+    if args.polygon_file == "-" and args.route_file == "-":
+        raise _InputError("only one of POLYGON_FILE and ROUTE_FILE can be '-' (stdin)")
+    polygon = _read_object(args.polygon_file, "'vertices'")
+    route = _read_object(args.route_file, "'route'")
+    coverage = verify(polygon, route, visibility=args.visibility)
+    print(json.dumps(_coverage_json(coverage)) if args.json else _coverage_summary(coverage))
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
     parser = _build_parser()
     try:
         args = parser.parse_args(list(argv) if argv is not None else None)
-        _run_solve(args)
+        (_run_verify if args.command == "verify" else _run_solve)(args)
     except (_InputError, OrthowatchError) as exc:
         message = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         print(f"orthowatch: error: {message}", file=sys.stderr)

@@ -105,12 +105,21 @@ inline coverage verify(const ring& r, const std::vector<point>& route, visibilit
   for (const auto& poly : seen.polygons()) parts.push_back(detail::to_cgal(poly));
   seen_set.join(parts.begin(), parts.end());  // one aggregated union
 
-  cgal::polygon_set rest(detail::to_cgal(r));
-  rest.difference(seen_set);
+  // Every seen polygon lies in P, so the route covers iff the union has P's area; only a route
+  // that does not cover pays for the difference P minus the union.
+  const cgal::polygon whole = detail::to_cgal(r);
+  std::vector<cgal::polygon_with_holes> seen_pieces;
+  seen_set.polygons_with_holes(std::back_inserter(seen_pieces));
+  cgal::number seen_area = 0;
+  for (const auto& piece : seen_pieces) seen_area += detail::area_of(piece);
   coverage out;
-  rest.polygons_with_holes(std::back_inserter(out.uncovered));
-  out.covers = out.uncovered.empty();
-  for (const auto& piece : out.uncovered) out.uncovered_area += detail::area_of(piece);
+  out.covers = seen_area == whole.area();
+  if (!out.covers) {
+    cgal::polygon_set rest(whole);
+    rest.difference(seen_set);
+    rest.polygons_with_holes(std::back_inserter(out.uncovered));
+    for (const auto& piece : out.uncovered) out.uncovered_area += detail::area_of(piece);
+  }
   if (!out.covers) {
     std::vector<cgal::number> xs, ys;
     for (std::size_t i = 0; i < r.size(); ++i) {

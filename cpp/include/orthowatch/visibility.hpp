@@ -23,6 +23,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -224,16 +225,39 @@ class seen_region {
       if (!run) throw leaves(p.route_index);
       builder.add_chain(*run, polygons_);
     }
+    const auto needed = needed_quadrants();
     for (std::size_t i = 0; i < route_.size(); ++i) {
       bool inside = false;
       for (int quadrant = 0; quadrant < 4; ++quadrant, ++iv) {
         if (!found_v[iv]) continue;
         inside = true;
-        if (model == visibility::rect)
+        if (model == visibility::rect && needed[i][quadrant])
           in_v.add_staircase(route_[i], *found_v[iv], quadrant < 2, quadrant % 2 == 0, polygons_);
       }
       if (!inside) throw leaves(i);
     }
+  }
+
+  // Quadrants (0 NE, 1 SE, 2 NW, 3 SW) whose staircase at route point i adds anything. A quadrant
+  // that contains the direction of a route segment leaving point i is redundant: for q in it, if
+  // q is within the segment's extent the chord region of the segment sees q; beyond, the segment's
+  // far end sees q through a smaller rectangle.
+  std::vector<std::array<bool, 4>> needed_quadrants() const {
+    std::vector<std::array<bool, 4>> needed(route_.size(), {true, true, true, true});
+    auto drop_towards = [&](std::size_t i, point to) {
+      const point p = route_[i];
+      if (to == p) return;
+      auto& q = needed[i];
+      if (to.x > p.x) q[0] = q[1] = false;
+      if (to.x < p.x) q[2] = q[3] = false;
+      if (to.y > p.y) q[0] = q[2] = false;
+      if (to.y < p.y) q[1] = q[3] = false;
+    };
+    for (std::size_t i = 0; i + 1 < route_.size(); ++i) {
+      drop_towards(i, route_[i + 1]);
+      drop_towards(i + 1, route_[i]);
+    }
+    return needed;
   }
 
   invalid_route_error leaves(std::size_t i) const {

@@ -191,12 +191,11 @@ def check_coverage(polygon, route, visibility, cov, rng=None, faces=None, sample
             rings.append(fr[:-1])
         pieces.append(rings)
         s = sg.shape(piece)
-        assert s.is_valid, piece
-        assert s.within(P), piece
+        assert s.buffer(0).within(P), f"uncovered piece not within P: {piece}"
         shapes.append(s)
     for i in range(len(shapes)):
         for j in range(i):
-            assert shapes[i].relate(shapes[j])[0] != "2", "uncovered pieces overlap"
+            assert shapes[i].buffer(0).relate(shapes[j].buffer(0))[0] != "2", "pieces overlap"
     assert exact_total == cov.uncovered_area
     assert math.isclose(sum(s.area for s in shapes), float(cov.uncovered_area), rel_tol=1e-9)
     assert cov.uncovered_area <= abs(shoelace(_fr_points(polygon)))
@@ -233,6 +232,10 @@ def check_coverage(polygon, route, visibility, cov, rng=None, faces=None, sample
             if faces.contains_point(c) and not any(in_piece(c, r) for r in pieces)]  # fmt: skip
     for c in rng.sample(rest, min(samples, len(rest))):
         assert sees(faces, boxes, c, visibility), f"point outside the pieces unseen: {c}"
+    # Last, so that it hides none of the checks above: every piece is a valid (OGC) polygon, as
+    # the docstring's "feed them to shapely.geometry.shape" needs (no ring touching itself).
+    for piece, s in zip(cov.uncovered, shapes):
+        assert s.is_valid, f"uncovered piece is not a valid polygon: {piece}"
     return cov
 
 
@@ -319,7 +322,8 @@ def coordinate_map(rng, n, base=None):
             v += Fr(rng.randint(1, 9), rng.choice([1, 2, 3, 7, 1024, 2**20]))
     if rng.random() < 0.3:
         vals = [-v for v in vals]  # strictly decreasing: a reflection
-    assert all(a < b for a, b in zip(vals, vals[1:])) or all(a > b for a, b in zip(vals, vals[1:]))
+    if not (all(a < b for a, b in zip(vals, vals[1:])) or all(a > b for a, b in zip(vals, vals[1:]))):
+        return coordinate_map(rng, n, base)  # a big offset rounded two values together: again
     return vals
 
 
@@ -444,11 +448,36 @@ def shifted(rng, route):
     return [(a + d[0], b + d[1]) for a, b in route]
 
 
+def snake(rng):
+    """A random corridor of unit cells, each new cell touching only the previous one: mostly not
+    x-monotone (spirals, combs, zigzags), unlike most of the shared polyominoes."""
+    cur = (0, 0)
+    cells = [cur]
+    for _ in range(rng.randint(3, 16)):
+        options = []
+        for d in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+            n = (cur[0] + d[0], cur[1] + d[1])
+            if n in cells:
+                continue
+            touching = [m for m in ((n[0] + 1, n[1]), (n[0] - 1, n[1]), (n[0], n[1] + 1),
+                                    (n[0], n[1] - 1)) if m in cells]  # fmt: skip
+            if touching == [cur]:
+                options.append(n)
+        if not options:
+            break
+        cur = rng.choice(options)
+        cells.append(cur)
+    return set(cells)
+
+
 def random_polygon_source(rng):
-    """(GridPolygon, base x values, base y values or None) from polyominoes or generate()."""
-    if rng.random() < 0.6:
+    """(GridPolygon, base x values, base y values or None) from polyominoes, snakes (both maybe
+    transposed) or generate()."""
+    if rng.random() < 0.7:
         while True:
-            cells = random_polyomino(rng)
+            cells = random_polyomino(rng) if rng.random() < 0.5 else snake(rng)
+            if rng.random() < 0.5:
+                cells = {(j, i) for i, j in cells}
             if valid_polyomino(cells):
                 break
         lo_i = min(i for i, _ in cells)
@@ -467,7 +496,8 @@ def random_polygon_source(rng):
 
 def test_random_against_brute_force():
     rng = random.Random(20260613)
-    stats = {"covered": 0, "not_covered": 0, "outside": 0, "solve_routes": 0, "polygons": 0}
+    stats = {"covered": 0, "not_covered": 0, "outside": 0, "solve_routes": 0, "polygons": 0,
+             "not_x_monotone_polygons": 0}
     kinds = {}
     failures = []
     pairs = 0
@@ -510,7 +540,7 @@ def test_random_against_brute_force():
                 else:
                     routes.append(("solve-raw", pts))
         except NotMonotoneError:
-            pass
+            stats["not_x_monotone_polygons"] += 1
 
         for kind, route in routes:
             if kind == "solve-raw":
@@ -555,6 +585,7 @@ def test_random_against_brute_force():
     assert not failures, (len(failures), by_reason, smallest)
     assert stats["covered"] >= 300 and stats["not_covered"] >= 300, stats
     assert stats["outside"] >= 50 and stats["solve_routes"] >= 100, stats
+    assert stats["polygons"] >= 150 and stats["not_x_monotone_polygons"] >= 25, stats
 
 
 # ------------------------------------------------------------------------------------------
@@ -669,6 +700,18 @@ def test_spiral():
     # Without the last two segments: the inner arm x in (1, 3] (columns [2, 3], rows [0, 3]
     # at y in [2, 3]) holds no route point: unseen area 2.
     verify_checked(spiral, boundary[:4] + [(0, 4)], "axis", False, 2)
+
+
+def test_uncovered_pieces_touching_at_a_vertex():
+    # The 2 x 2 block [1,3] x [0,2] with a left arm [0,1] x [1,2] and a top arm [1,2] x [2,3].
+    # From the corner (3, 0) under "rect" the block is seen (a rectangle inside it), the arms are
+    # not: a left-arm point q needs the rectangle [qx, 3] x [0, qy], which contains (qx, 0) -- below
+    # the arm, outside P; the top arm likewise. The unseen part is the two arms, which touch only
+    # at (1, 2): two pieces (or one MultiPolygon), never one ring through (1, 2) twice, which is not
+    # a valid polygon for shapely / OGC.
+    poly = [(0, 1), (1, 1), (1, 0), (3, 0), (3, 2), (2, 2), (2, 3), (1, 3), (1, 2), (0, 2)]
+    cov = verify_checked(poly, [(3, 0)], "rect", False, 2)
+    assert sg.shape(cov.__geo_interface__).is_valid
 
 
 def test_covering_routes_on_hand_polygons():

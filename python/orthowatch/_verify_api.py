@@ -10,7 +10,7 @@ import numpy as np
 
 from . import _verify
 from ._api import VISIBILITY_MODELS, PolygonLike, Route, _check_option, _exact_float64, as_vertex_array
-from ._errors import InvalidArgumentError
+from ._errors import InvalidArgumentError, InvalidRouteError
 
 RouteLike = Any  # Route, (k, 2) array-like, (x, y), shapely LineString/Point, GeoJSON, {"route": ...}
 
@@ -65,6 +65,8 @@ def as_route_array(route: RouteLike) -> np.ndarray:
         arr = coords if isinstance(coords, np.ndarray) else np.asarray(coords, dtype=object)
     except (TypeError, ValueError) as exc:
         raise InvalidArgumentError(f"cannot read route points: {exc}") from None
+    if arr.size == 0:
+        raise InvalidRouteError("route has no points")
     if arr.ndim == 1 and arr.shape == (2,):
         arr = arr.reshape(1, 2)  # a single point (x, y)
     if arr.ndim != 2 or arr.shape[1] != 2:

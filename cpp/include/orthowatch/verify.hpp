@@ -13,6 +13,7 @@
 #include <CGAL/Polygon_set_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
 
+#include <algorithm>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -69,6 +70,57 @@ inline cgal::number area_of(const cgal::polygon_with_holes& p) {
   return a;
 }
 
+// Splits a ring at its repeated vertices into simple loops. CGAL's Boolean operations return
+// "relatively simple" boundaries that may touch themselves at a vertex (two uncovered parts meeting
+// at a corner); GeoJSON/OGC polygons must not, so the output is rebuilt from these loops.
+inline std::vector<cgal::polygon> simple_loops(const cgal::polygon& ring) {
+  std::vector<cgal::polygon> loops;
+  std::vector<cgal::point> stack;
+  for (const cgal::point& p : ring.vertices()) {
+    auto again = std::find(stack.begin(), stack.end(), p);
+    if (again != stack.end()) {
+      loops.emplace_back(again, stack.end());
+      stack.erase(again + 1, stack.end());
+      continue;
+    }
+    stack.push_back(p);
+  }
+  if (stack.size() >= 3) loops.emplace_back(stack.begin(), stack.end());
+  return loops;
+}
+
+// Rebuilds polygons with holes whose rings are all simple: counter-clockwise loops are shells,
+// clockwise loops are holes of the smallest shell that contains them (tested at an edge midpoint,
+// strictly inside because loops share no edge; the smallest, since an island's shell lies inside
+// a hole of a larger shell).
+inline std::vector<cgal::polygon_with_holes> with_simple_rings(
+    const std::vector<cgal::polygon_with_holes>& pieces) {
+  std::vector<cgal::polygon> shells, holes;
+  auto sort_loops = [&](const cgal::polygon& ring) {
+    for (auto& loop : simple_loops(ring))
+      (loop.is_counterclockwise_oriented() ? shells : holes).push_back(std::move(loop));
+  };
+  for (const auto& piece : pieces) {
+    sort_loops(piece.outer_boundary());
+    for (auto h = piece.holes_begin(); h != piece.holes_end(); ++h) sort_loops(*h);
+  }
+  std::vector<std::vector<cgal::polygon>> holes_of(shells.size());
+  for (auto& hole : holes) {
+    const auto a = hole.vertex(0), b = hole.vertex(1);
+    const cgal::point mid((a.x() + b.x()) / 2, (a.y() + b.y()) / 2);
+    std::optional<std::size_t> best;
+    for (std::size_t i = 0; i < shells.size(); ++i)
+      if (shells[i].bounded_side(mid) == CGAL::ON_BOUNDED_SIDE &&
+          (!best || shells[i].area() < shells[*best].area()))
+        best = i;
+    if (best) holes_of[*best].push_back(std::move(hole));
+  }
+  std::vector<cgal::polygon_with_holes> out;
+  for (std::size_t i = 0; i < shells.size(); ++i)
+    out.emplace_back(shells[i], holes_of[i].begin(), holes_of[i].end());
+  return out;
+}
+
 // A point in the interior of the uncovered region, off every polygon, route and region
 // coordinate line: such a point lies in an open cell of the grid of all those lines, where
 // coverage is constant, so it is unseen indeed. It is the lowest-leftmost vertex of an outer
@@ -117,7 +169,9 @@ inline coverage verify(const ring& r, const std::vector<point>& route, visibilit
   if (!out.covers) {
     cgal::polygon_set rest(whole);
     rest.difference(seen_set);
-    rest.polygons_with_holes(std::back_inserter(out.uncovered));
+    std::vector<cgal::polygon_with_holes> pieces;
+    rest.polygons_with_holes(std::back_inserter(pieces));
+    out.uncovered = detail::with_simple_rings(pieces);
     for (const auto& piece : out.uncovered) out.uncovered_area += detail::area_of(piece);
   }
   if (!out.covers) {

@@ -6,8 +6,9 @@
 // and the horizontal decomposition D_h (the same with x and y exchanged).
 // - "axis", s horizontal at height y: q is seen iff its vertical chord meets s or its horizontal
 //   chord does. The vertical chords through the points of s are, up to the chords on cut lines
-//   (which have zero area), the cells of D_v that s runs through; the horizontal chord through s is
-//   a segment. So V(s) = union of those cells, up to a set of zero area.
+//   (which have zero area), the cells of D_v that s runs through, clipped to s's x-range; the
+//   horizontal chord through s is a segment. So V(s) = union of those clipped cells, up to a set
+//   of zero area.
 // - "axis", s vertical: the same with D_h.
 // - "rect": for q and s, the point of s nearest to q coordinate-wise (q clamped onto s) gives the
 //   smallest rectangle R(q, p), contained in every other, so V(s) = V_chord(s) ∪ V(a) ∪ V(b) for
@@ -81,18 +82,22 @@ class seen_region_builder {
     return run;
   }
 
-  // The union of a left-to-right chain of neighbouring cells: an x-monotone polygon.
-  void add_chain(const std::vector<std::size_t>& run, std::vector<orthogonal_polygon>& out) const {
+  // The vertical chords through the points of the segment [x1, x2] x {y} that runs through the
+  // left-to-right chain of cells `run`: the cells clipped to [x1, x2], an x-monotone polygon.
+  void add_chain(const std::vector<std::size_t>& run, double x1, double x2,
+                 std::vector<orthogonal_polygon>& out) const {
+    auto left = [&](const cell& k) { return std::max(k.x_left, x1); };
+    auto right = [&](const cell& k) { return std::min(k.x_right, x2); };
     orthogonal_polygon poly;
     for (std::size_t c : run) {  // lower chain, left to right
       const cell& k = d_.cells()[c];
-      append_vertex(poly, {k.x_left, k.y_bottom});
-      append_vertex(poly, {k.x_right, k.y_bottom});
+      append_vertex(poly, {left(k), k.y_bottom});
+      append_vertex(poly, {right(k), k.y_bottom});
     }
     for (std::size_t i = run.size(); i-- > 0;) {  // upper chain, right to left
       const cell& k = d_.cells()[run[i]];
-      append_vertex(poly, {k.x_right, k.y_top});
-      append_vertex(poly, {k.x_left, k.y_top});
+      append_vertex(poly, {right(k), k.y_top});
+      append_vertex(poly, {left(k), k.y_top});
     }
     emit(closed_ring(std::move(poly)), out);
   }
@@ -223,7 +228,7 @@ class seen_region {
       std::optional<std::vector<std::size_t>> run;
       if (start) run = builder.cells_along(*start, p.to.x, p.from.y);
       if (!run) throw leaves(p.route_index);
-      builder.add_chain(*run, polygons_);
+      builder.add_chain(*run, p.from.x, p.to.x, polygons_);
     }
     const auto needed = needed_quadrants();
     for (std::size_t i = 0; i < route_.size(); ++i) {

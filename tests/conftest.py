@@ -1,0 +1,35 @@
+"""Every route the test suite produces is verified exactly.
+
+An autouse fixture wraps ``orthowatch.solve``: each route it returns during a test is checked with
+``orthowatch.verify`` (CGAL, exact) before the test sees it, for polygons up to
+VERIFY_LIMIT vertices (larger ones, used only by the reference comparisons, would make the suite
+slow; their routes equal the reference's, which is checked on the small ones). A route that does
+not cover fails the test that produced it.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+import orthowatch
+import orthowatch._api
+
+VERIFY_LIMIT = 20_000
+
+
+@pytest.fixture(autouse=True)
+def verify_every_route(monkeypatch):
+    solve = orthowatch._api.solve
+
+    def solve_and_verify(polygon, **options):
+        route = solve(polygon, **options)
+        vertices = orthowatch.as_vertex_array(polygon)
+        if len(vertices) <= VERIFY_LIMIT:
+            coverage = orthowatch.verify(vertices, route, visibility=route.visibility)
+            assert coverage.covers, (
+                f"solve returned a route that does not cover: witness {coverage.witness}, "
+                f"options {options}"
+            )
+        return route
+
+    monkeypatch.setattr(orthowatch, "solve", solve_and_verify)

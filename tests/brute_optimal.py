@@ -350,6 +350,8 @@ class _Instance:
                 row.append(acc)
             self.reach.append(row)
             self.maxr = max(self.maxr, ecc)
+        for row in self.reach:
+            row.extend([row[-1]] * (self.maxr + 1 - len(row)))
         self._opt_cache = {}
 
     @staticmethod
@@ -492,8 +494,7 @@ class _Instance:
                 suf_len = [0] * (k + 1)
                 for j in range(k - 1, -1, -1):
                     o = opts[free[j]]
-                    suf_cov[j] = suf_cov[j + 1] | max(o, key=lambda e: e[1].bit_count())[1] \
-                        if False else suf_cov[j + 1] | self.maxcov(*allv[free[j]])
+                    suf_cov[j] = suf_cov[j + 1] | self.maxcov(*allv[free[j]])
                     suf_len[j] = suf_len[j + 1] + o[0][0]
 
                 def bb(j, ln, cov):

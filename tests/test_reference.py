@@ -6,38 +6,15 @@ each case gives the slabs, groups, heights and cuts that lead to the expected ro
 
 from __future__ import annotations
 
-import importlib
-import importlib.util
-import sys
 import time
 from fractions import Fraction
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-_PYTHON_DIR = Path(__file__).resolve().parents[1] / "python"
+from orthowatch import reference
+from orthowatch._generate import generate
 
-
-def _load(name: str):
-    """orthowatch.<name>, or the repo's file loaded by path when the package cannot be imported
-    (its __init__ needs the compiled core)."""
-    for attempt in range(2):
-        try:
-            return importlib.import_module(f"orthowatch.{name}")
-        except ImportError:
-            if attempt == 0 and str(_PYTHON_DIR) not in sys.path:
-                sys.path.append(str(_PYTHON_DIR))  # appended: never shadows an installed package
-    spec = importlib.util.spec_from_file_location(
-        f"_orthowatch_{name}_by_path", _PYTHON_DIR / "orthowatch" / f"{name}.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-reference = _load("reference")
-generate = _load("_generate").generate
 solve = reference.solve
 
 # ---------------------------------------------------------------------------------------------

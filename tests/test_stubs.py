@@ -22,3 +22,14 @@ def test_core_stub_matches_module():
 
 def test_py_typed_is_shipped():
     assert (PACKAGE / "py.typed").is_file()
+
+
+def test_package_type_checks_with_its_stubs():
+    import subprocess
+    import sys
+
+    result = subprocess.run(
+        [sys.executable, "-m", "mypy", "--strict", "--ignore-missing-imports", str(PACKAGE)],
+        capture_output=True, text=True,
+    )
+    assert result.returncode == 0, result.stdout + result.stderr

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -34,7 +34,7 @@ class Route:
     algorithm: str
 
     @property
-    def __geo_interface__(self) -> dict:
+    def __geo_interface__(self) -> Dict[str, Any]:
         coords = [tuple(map(float, p)) for p in self.points]
         if len(coords) == 1:
             return {"type": "Point", "coordinates": coords[0]}

@@ -14,7 +14,7 @@ chain left to right, then the upper chain right to left.
 from __future__ import annotations
 
 import operator
-from typing import List
+from typing import List, Tuple
 
 import numpy as np
 
@@ -125,7 +125,7 @@ def _zigzag_vertices(x: np.ndarray, lows: np.ndarray, highs: np.ndarray) -> np.n
 # --------------------------------------------------------------------------------------------
 
 
-def _next_interval(lo: int, hi: int, top: int, rng: np.random.Generator) -> tuple:
+def _next_interval(lo: int, hi: int, top: int, rng: np.random.Generator) -> Tuple[int, int]:
     """The next slab's (lo, hi) in 0..top: lo < hi, positive overlap, lo or hi changed.
 
     Which chain changes is drawn per boundary (lower, upper or both); a new value is either a

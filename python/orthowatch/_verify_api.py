@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any, List, Mapping, Optional, Tuple
+from typing import Any, Dict, List, Mapping, Optional, Tuple
 
 import numpy as np
 
@@ -26,13 +26,13 @@ class Coverage:
     """
 
     covers: bool
-    uncovered: List[dict]
+    uncovered: List[Dict[str, Any]]
     uncovered_area: Fraction
     witness: Optional[Tuple[Fraction, Fraction]]
     visibility: str
 
     @property
-    def __geo_interface__(self) -> dict:
+    def __geo_interface__(self) -> Dict[str, Any]:
         return {"type": "MultiPolygon", "coordinates": [p["coordinates"] for p in self.uncovered]}
 
 
@@ -74,7 +74,7 @@ def as_route_array(route: RouteLike) -> np.ndarray:
     return np.ascontiguousarray(_exact_float64(arr))
 
 
-def _geojson_polygon(rings: List[np.ndarray]) -> dict:
+def _geojson_polygon(rings: List[np.ndarray]) -> Dict[str, Any]:
     closed = [[*map(tuple, r.tolist()), tuple(r[0].tolist())] for r in rings]
     return {"type": "Polygon", "coordinates": closed}
 

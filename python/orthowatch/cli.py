@@ -15,7 +15,7 @@ import argparse
 import json
 import sys
 from fractions import Fraction
-from typing import Any, List, NoReturn, Optional, Sequence
+from typing import Any, Dict, NoReturn, Optional, Sequence
 
 from . import __version__
 from ._api import ALGORITHMS, VISIBILITY_MODELS, Route, solve
@@ -72,7 +72,7 @@ def _number(v: float) -> Any:
     return int(v) if float(v).is_integer() and abs(v) < 2**53 else float(v)
 
 
-def _route_json(route: Route) -> dict:
+def _route_json(route: Route) -> Dict[str, Any]:
     return {
         "route": [[_number(x), _number(y)] for x, y in route.points],
         "bends": route.bends,
@@ -90,7 +90,7 @@ def _route_summary(route: Route) -> str:
     )
 
 
-def _read_object(path: str, what: str) -> dict:
+def _read_object(path: str, what: str) -> Dict[str, Any]:
     data = _read_json(path)
     if not isinstance(data, dict):
         raise _InputError(f"{path}: expected a JSON object with {what} or GeoJSON")
@@ -108,7 +108,7 @@ def _exact_number(v: Fraction) -> Any:
     return int(v) if v.denominator == 1 else float(v)
 
 
-def _coverage_json(c: Coverage) -> dict:
+def _coverage_json(c: Coverage) -> Dict[str, Any]:
     return {
         "covers": c.covers,
         "uncovered_area": _exact_number(c.uncovered_area),

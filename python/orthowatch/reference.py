@@ -154,7 +154,7 @@ def _normalise_polygon(x: np.ndarray, y: np.ndarray) -> np.ndarray:
     index = index[codes != incoming]
     if len(index) < 4:
         raise ValueError("the polygon is degenerate after removing collinear vertices")
-    return index
+    return np.asarray(index)
 
 
 def _chain_heights(starts: np.ndarray, ends: np.ndarray, heights: np.ndarray, m: int) -> np.ndarray:
@@ -341,10 +341,10 @@ def _on_boundary(slabs: _Slabs, s: Point) -> bool:
         return False
     t = bisect_left(x, sx)
     if x[t] != sx:  # strictly inside slab t-1: the boundary there is its two horizontal edges
-        return sy == yv[slabs.lo[t - 1]] or sy == yv[slabs.hi[t - 1]]
+        return bool(sy == yv[slabs.lo[t - 1]] or sy == yv[slabs.hi[t - 1]])
     if t == 0 or t == m:  # the leftmost / rightmost vertical edge
         end_slab = 0 if t == 0 else m - 1
-        return yv[slabs.lo[end_slab]] <= sy <= yv[slabs.hi[end_slab]]
+        return bool(yv[slabs.lo[end_slab]] <= sy <= yv[slabs.hi[end_slab]])
     # Interior vertex column: the vertical edges of the two chains (possibly single points).
     for chain in (slabs.lo, slabs.hi):
         y1, y2 = yv[chain[t - 1]], yv[chain[t]]

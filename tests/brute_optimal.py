@@ -186,10 +186,11 @@ def _ring(polygon):
     return ring
 
 
-def _candidates(values, extra):
+def _candidates(values, extra, midpoints=True):
     vals = sorted(set(values))
     c = set(vals)
-    c.update((a + b) / 2 for a, b in zip(vals, vals[1:]))
+    if midpoints:
+        c.update((a + b) / 2 for a, b in zip(vals, vals[1:]))
     if extra is not None:
         c.add(extra)
     return sorted(c)
@@ -635,19 +636,22 @@ def _instance(ring, visibility, CX, CY):
     return inst
 
 
-def optimum(polygon, visibility: str = "rect", start=None, max_bends=None):
+def optimum(polygon, visibility: str = "rect", start=None, max_bends=None, *,
+            midpoints: bool = True):
     """(bends, length, route) of an optimal covering route: minimum bends, then minimum length.
 
     ``start`` (fixed variant): a point on the boundary of P where the route must begin.
     ``max_bends``: give up (ValueError) if no covering route has at most this many bends; the
-    default is a bound that is never reached.
+    default is a bound that is never reached.  ``midpoints=False`` searches the polygon's own
+    coordinates (plus the start's) only; by the argument in the module docstring it gives the
+    same bends and length, which the tests check.
     """
     if visibility not in _VISIBILITIES:
         raise ValueError(f"visibility must be one of {_VISIBILITIES}, not {visibility!r}")
     ring = _ring(polygon)
     s = None if start is None else _points([start], "start")[0]
-    CX = _candidates([p[0] for p in ring], None if s is None else s[0])
-    CY = _candidates([p[1] for p in ring], None if s is None else s[1])
+    CX = _candidates([p[0] for p in ring], None if s is None else s[0], midpoints)
+    CY = _candidates([p[1] for p in ring], None if s is None else s[1], midpoints)
     inst = _instance(ring, visibility, CX, CY)
     sp = None
     if s is not None:

@@ -24,12 +24,13 @@ def test_py_typed_is_shipped():
     assert (PACKAGE / "py.typed").is_file()
 
 
-def test_package_type_checks_with_its_stubs():
+def test_package_type_checks_with_its_stubs(tmp_path):
     import subprocess
     import sys
 
-    result = subprocess.run(
-        [sys.executable, "-m", "mypy", "--strict", "--ignore-missing-imports", str(PACKAGE)],
-        capture_output=True, text=True,
+    result = subprocess.run(  # the installed package, by name, with its .pyi stubs
+        [sys.executable, "-m", "mypy", "--strict", "--ignore-missing-imports",
+         "--cache-dir", str(tmp_path), "-p", "orthowatch"],
+        capture_output=True, text=True, cwd=tmp_path,
     )
     assert result.returncode == 0, result.stdout + result.stderr

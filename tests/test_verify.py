@@ -345,10 +345,8 @@ def random_walk(rng, g, steps, uturn_bias=0.3):
         route.append(rng.choice(targets))
         last_axis = axis
     if rng.random() < 0.1:
-        route.insert(rng.randrange(len(route) + 1), route[rng.randrange(len(route))])  # repeat
-        route = [p for k, p in enumerate(route) if k == 0 or p != route[k - 1] or rng.random() < 0.5]
-        if len(route) > 1 and not g.route_inside(route):
-            route = route[:1]
+        k = rng.randrange(len(route))
+        route.insert(k, route[k])  # a repeated consecutive point
     return route
 
 

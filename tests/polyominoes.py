@@ -101,3 +101,24 @@ def point_in_polygon(pt, ring):
     return inside
 
 
+def snake(rng, max_steps=20):
+    """A random corridor of unit cells, each new cell touching only the previous one: mostly not
+    x-monotone (spirals, combs, zigzags), unlike most random polyominoes. It may still pinch at a
+    corner: check it with valid_polyomino."""
+    cur = (0, 0)
+    cells = [cur]
+    for _ in range(rng.randint(3, max_steps)):
+        options = []
+        for d in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+            n = (cur[0] + d[0], cur[1] + d[1])
+            if n in cells:
+                continue
+            touching = [m for m in ((n[0] + 1, n[1]), (n[0] - 1, n[1]), (n[0], n[1] + 1),
+                                    (n[0], n[1] - 1)) if m in cells]  # fmt: skip
+            if touching == [cur]:
+                options.append(n)
+        if not options:
+            break
+        cur = rng.choice(options)
+        cells.append(cur)
+    return set(cells)

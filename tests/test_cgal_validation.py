@@ -28,7 +28,7 @@ from orthowatch import _core, _verify
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from polyominoes import point_in_polygon, random_polyomino, trace, valid_polyomino  # noqa: E402
+from polyominoes import random_polyomino, snake, trace, valid_polyomino  # noqa: E402
 
 
 def dedupe(ring):
@@ -163,28 +163,6 @@ def coordinate_map(rng, lo, hi):
     if not (all(a < b for a, b in zip(seq, seq[1:])) or all(a > b for a, b in zip(seq, seq[1:]))):
         return coordinate_map(rng, lo, hi)  # a big offset rounded two values together: again
     return vals
-
-
-def snake(rng):
-    """A random corridor of unit cells, each new cell touching only the previous one: mostly not
-    x-monotone (the library's polyominoes rarely are not). May still pinch: check validity."""
-    cur = (0, 0)
-    cells = [cur]
-    for _ in range(rng.randint(3, 20)):
-        options = []
-        for d in ((1, 0), (-1, 0), (0, 1), (0, -1)):
-            n = (cur[0] + d[0], cur[1] + d[1])
-            if n in cells:
-                continue
-            touching = [m for m in ((n[0] + 1, n[1]), (n[0] - 1, n[1]), (n[0], n[1] + 1),
-                                    (n[0], n[1] - 1)) if m in cells]  # fmt: skip
-            if touching == [cur]:
-                options.append(n)
-        if not options:
-            break
-        cur = rng.choice(options)
-        cells.append(cur)
-    return set(cells)
 
 
 def base_polygon(rng):

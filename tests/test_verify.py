@@ -33,7 +33,7 @@ from orthowatch import (
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import brute_coverage  # noqa: E402
-from polyominoes import point_in_polygon, random_polyomino, trace, valid_polyomino  # noqa: E402
+from polyominoes import point_in_polygon, random_polyomino, snake, trace, valid_polyomino  # noqa: E402
 
 RECT = [(0, 0), (3, 0), (3, 1), (0, 1)]
 U_POLY = [(0, 0), (3, 0), (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)]
@@ -446,34 +446,12 @@ def shifted(rng, route):
     return [(a + d[0], b + d[1]) for a, b in route]
 
 
-def snake(rng):
-    """A random corridor of unit cells, each new cell touching only the previous one: mostly not
-    x-monotone (spirals, combs, zigzags), unlike most of the shared polyominoes."""
-    cur = (0, 0)
-    cells = [cur]
-    for _ in range(rng.randint(3, 16)):
-        options = []
-        for d in ((1, 0), (-1, 0), (0, 1), (0, -1)):
-            n = (cur[0] + d[0], cur[1] + d[1])
-            if n in cells:
-                continue
-            touching = [m for m in ((n[0] + 1, n[1]), (n[0] - 1, n[1]), (n[0], n[1] + 1),
-                                    (n[0], n[1] - 1)) if m in cells]  # fmt: skip
-            if touching == [cur]:
-                options.append(n)
-        if not options:
-            break
-        cur = rng.choice(options)
-        cells.append(cur)
-    return set(cells)
-
-
 def random_polygon_source(rng):
     """(GridPolygon, base x values, base y values or None) from polyominoes, snakes (both maybe
     transposed) or generate()."""
     if rng.random() < 0.7:
         while True:
-            cells = random_polyomino(rng) if rng.random() < 0.5 else snake(rng)
+            cells = random_polyomino(rng) if rng.random() < 0.5 else snake(rng, 16)
             if rng.random() < 0.5:
                 cells = {(j, i) for i, j in cells}
             if valid_polyomino(cells):

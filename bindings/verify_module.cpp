@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -35,7 +36,8 @@ const double* checked_xy(const coordinate_array& a, const char* what) {
       "orthowatch was built without CGAL (ORTHOWATCH_WITH_CGAL=OFF): exact verification is "
       "unavailable; rebuild with Debian's libcgal-dev installed");
 }
-py::tuple verify(const coordinate_array&, const coordinate_array&, const std::string&) {
+py::tuple verify(const coordinate_array&, const coordinate_array&, const std::string&,
+                 std::size_t) {
   unavailable();
 }
 bool cgal_is_simple(const coordinate_array&) { unavailable(); }
@@ -61,7 +63,7 @@ py::array_t<double> ring_array(const orthowatch::cgal::polygon& poly) {
 
 // Returns (covers, [[outer, hole, ...], ...], area as "p/q", witness as ("p/q", "p/q") or None).
 py::tuple verify(const coordinate_array& polygon, const coordinate_array& route,
-                 const std::string& visibility) {
+                 const std::string& visibility, std::size_t cells_per_strip) {
   const double* pxy = checked_xy(polygon, "polygon vertices");
   const double* rxy = checked_xy(route, "route points");
   const auto n = static_cast<std::size_t>(polygon.shape(0));
@@ -73,7 +75,7 @@ py::tuple verify(const coordinate_array& polygon, const coordinate_array& route,
     const orthowatch::ring r = orthowatch::simple_orthogonal_ring(pxy, n);
     std::vector<orthowatch::point> pts(k);
     for (std::size_t i = 0; i < k; ++i) pts[i] = {rxy[2 * i], rxy[2 * i + 1]};
-    result = orthowatch::verify(r, pts, model);
+    result = orthowatch::verify(r, pts, model, cells_per_strip);
   }
   py::list pieces;
   for (const auto& piece : result.uncovered) {
@@ -116,7 +118,10 @@ PYBIND11_MODULE(_verify, m) {
   py::register_exception_translator(&orthowatch_bindings::translate_errors);
   m.attr("available") = available;
   m.def("verify", &verify, py::arg("polygon"), py::arg("route"), py::arg("visibility"),
-        "Exact coverage check: (covers, uncovered rings, area 'p/q', witness or None).");
+        py::arg("cells_per_strip") = 64,
+        "Exact coverage check: (covers, uncovered rings, area 'p/q', witness or None). "
+        "cells_per_strip sizes the strips the work is split into (the answer does not depend "
+        "on it).");
   m.def("cgal_is_simple", &cgal_is_simple, py::arg("vertices"),
         "CGAL::is_simple_2 on the vertices as given.");
   m.def("cgal_orientation", &cgal_orientation, py::arg("vertices"),

@@ -459,7 +459,7 @@ class _Instance:
     def solve(self, start_pt, max_bends):
         """(bends, scaled integer length, visits with intervals) or None."""
         FULL = self.FULL
-        reach, perp, full = self.reach, self.perp, self.full
+        reach, perp = self.reach, self.perp
         maxr = self.maxr
         nchord = [len(ch[1]) for ch in self.chords]
         maxcov, minlen = self.maxcov, self.minlen
@@ -474,7 +474,7 @@ class _Instance:
             dead = set()
             visits = []  # stack of (c, kind, p, q)
 
-            def leaf(c_last, kind, p, covm, lb):
+            def leaf(c_last, kind, p):
                 # visits + the final visit: exact intervals by branch and bound.
                 allv = visits + [(c_last, kind, p, None)]
                 if not fixed and len(allv) > 1 and allv[0][0] > c_last:
@@ -547,7 +547,7 @@ class _Instance:
                     alive = True
                     ml = minlen(c, kind, p, None)
                     if lb + ml < best[0]:
-                        leaf(c, kind, p, covm, lb)
+                        leaf(c, kind, p)
                 # -- turn onto a perpendicular chord at exit point q
                 if r >= 1:
                     for q, c2, q2 in perp[c]:

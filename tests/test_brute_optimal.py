@@ -5,8 +5,8 @@ of P that force the route's extent, and a route meeting it).  Every returned rou
 with the independent coverage checker brute_coverage.covers; the search itself is checked
 against a naive enumeration of all vertex sequences on the candidate grid, against the search
 restricted to polygon coordinates (route-facts.md fact 2), and for invariance under mirroring
-and reversing the vertex order.  orthowatch is not imported: the polygons come from a small
-generator here and from tests/polyominoes.py.
+and reversing the vertex order.  The solver is never imported: the polygons come from a small
+generator here, from tests/polyominoes.py and (in the sweep) from orthowatch.generate.
 """
 
 from __future__ import annotations
@@ -92,11 +92,12 @@ def test_step_rect_half():
 
 
 def test_step_axis():
-    # P is x-monotone: a point (x, y) with x in (0,1) and y in (0,2) at a height the route
-    # misses is seen only along {x} x [0,2], so the route either meets every vertical chord of
-    # x in (0,1) or every horizontal chord of heights (0,2); the same holds for the right slab
-    # at x in (2,3), heights (2.5,4).  {x} x [0,4], x in [1,2], does it with length 4; a
-    # horizontal segment would need x-extent [0,3] but no horizontal chord spans [0,3].
+    # A cell point (x, y) of the left slab (x in (0,1), y in (0,2)) has the chords {x} x [0,2]
+    # and [0,2] x {y}; so the route meets all vertical chords with x in (0,1) (x-extent reaching
+    # 0) or all horizontal chords with y in (0,2).  Likewise for the right slab (x in (2,3),
+    # y in (2.5,4): chords {x} x [2.5,4] and [1,3] x {y}).  No horizontal chord spans [0,3], so a
+    # single horizontal segment fails; a vertical one must have y-extent [0,4]: length 4, which
+    # {x} x [0,4], x in [1,2], attains.
     b, length, route = check(STEP, "axis")
     assert (b, length) == (0, 4)
 
@@ -162,12 +163,14 @@ def test_rectangle():
 
 
 def test_u_polygon_fixed_needs_bends():
-    # U = [0,3]x[0,3] minus the slot (1,2)x(1,3].  Under "axis" from the top of the left arm
-    # (0,3): the route must also reach the right arm; going down and across is 1 bend.
+    # U = [0,3]x[0,3] minus the slot (1,2)x(1,3].  Under "axis" from the top (0,3) of the left
+    # arm, a single segment stays in the left arm or on the top edge and misses the right arm's
+    # cells (their chords are [2,3] x {y} and {x} x [0,3], x > 2).  With one bend: down to the
+    # base (y <= 1, length >= 2) and across to x = 3 (length 3) meets every vertical chord, so
+    # it covers; reaching the right arm needs x-extent up to 3 or a climb inside the right arm,
+    # both from the base, so 5 is the minimum.
     U = [(0, 0), (3, 0), (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)]
     b, length, _ = check(U, "axis", start=(0, 3))
-    # Down to y in [0,1], then right to x = 3 covers (every vertical chord meets y in [0,1]
-    # ... the arms' cells at heights (1,3) are seen vertically); minimum: down 2, across 3.
     assert (b, length) == (1, 5)
 
 
@@ -424,3 +427,24 @@ def test_sample_routes_cover_and_timing():
     for k, ts in times.items():
         log.info("brute_optimal %s: %d calls, mean %.1f ms, max %.1f ms", k, len(ts),
                  1000 * sum(ts) / len(ts), 1000 * max(ts))
+
+
+@pytest.mark.slow
+def test_sweep_generated_polygons():
+    """orthowatch.generate polygons (1..8 slabs; 2000 in the full run), both models, float and
+    four fixed starts (vertices, an edge midpoint, a quarter point): every optimum covers, a
+    fixed start never beats the float optimum, and dropping the midpoints changes nothing."""
+    from sweep import boundary_starts as sweep_starts
+    from sweep import seeds, small_polygon
+
+    for seed in seeds(sample=60, full=2000):
+        P = small_polygon(10_000 + seed)
+        poly = P.tolist()
+        for vis in ("rect", "axis"):
+            fb, flen, _ = check(poly, vis)
+            assert optimum(poly, vis, midpoints=False)[:2] == (fb, flen)
+            for st in sweep_starts(P, seed):
+                b, length, _ = check(poly, vis, st)
+                assert (b, length) >= (fb, flen)
+                assert optimum(poly, vis, start=st, midpoints=False)[:2] == (b, length), (
+                    poly, vis, st)

@@ -2,9 +2,9 @@
 // orthowatch — exact coverage verification of any orthogonal route in any simple orthogonal
 // polygon, with CGAL's exact kernel and Boolean set operations (target orthowatch::verify).
 //
-// The seen region is built as orthogonal polygons by visibility.hpp (the derivation is there and
-// in docs/verify.md); here it is joined into one Polygon_set_2 (aggregated join) and subtracted
-// from P. All coordinates involved are input coordinates, held exactly by Epeck.
+// The seen region is built as rectangles by visibility.hpp (the derivation is there and in
+// docs/verify.md); here it is joined with CGAL's Boolean set operations, strip by strip, and
+// compared with P. All coordinates involved are input coordinates, held exactly by Epeck.
 #pragma once
 
 #include <CGAL/Boolean_set_operations_2.h>
@@ -50,11 +50,52 @@ struct coverage {
 
 namespace detail {
 
-inline cgal::polygon to_cgal(const orthogonal_polygon& poly) {
+inline cgal::polygon to_cgal(const rectangle& r) {
   cgal::polygon out;
-  for (const point& p : poly) out.push_back(cgal::point(p.x, p.y));
-  if (out.is_clockwise_oriented()) out.reverse_orientation();
+  out.push_back(cgal::point(r.x_min, r.y_min));
+  out.push_back(cgal::point(r.x_max, r.y_min));
+  out.push_back(cgal::point(r.x_max, r.y_max));
+  out.push_back(cgal::point(r.x_min, r.y_max));
   return out;
+}
+
+inline cgal::number area_of(const rectangle& r) {
+  return (cgal::number(r.x_max) - r.x_min) * (cgal::number(r.y_max) - r.y_min);
+}
+
+// Vertical strips that partition P's x-range, each meeting about `cells_per_strip` cells of the
+// vertical decomposition; their sides are cell sides, so no coordinate is new.
+inline std::vector<double> strip_sides(const vertical_decomposition& d,
+                                       std::size_t cells_per_strip) {
+  std::vector<double> xs;
+  for (const cell& c : d.cells()) {
+    xs.push_back(c.x_left);
+    xs.push_back(c.x_right);
+  }
+  std::sort(xs.begin(), xs.end());
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+  std::vector<double> sides;
+  for (std::size_t i = 0; i < xs.size(); i += cells_per_strip) sides.push_back(xs[i]);
+  if (sides.back() != xs.back()) sides.push_back(xs.back());
+  return sides;
+}
+
+// Rectangles clipped to each strip [sides[j], sides[j+1]] (positive width only).
+inline std::vector<std::vector<rectangle>> clip_to_strips(const std::vector<rectangle>& rects,
+                                                          const std::vector<double>& sides) {
+  std::vector<std::vector<rectangle>> strips(sides.size() - 1);
+  for (const rectangle& r : rects) {
+    // The first strip whose right side is beyond r's left side.
+    std::size_t j = static_cast<std::size_t>(
+        std::upper_bound(sides.begin(), sides.end(), r.x_min) - sides.begin());
+    j = j == 0 ? 0 : j - 1;
+    for (; j + 1 < sides.size() && sides[j] < r.x_max; ++j) {
+      const rectangle part{std::max(r.x_min, sides[j]), std::min(r.x_max, sides[j + 1]), r.y_min,
+                           r.y_max};
+      if (part.x_min < part.x_max) strips[j].push_back(part);
+    }
+  }
+  return strips;
 }
 
 inline cgal::polygon to_cgal(const ring& r) {
@@ -73,19 +114,28 @@ inline cgal::number area_of(const cgal::polygon_with_holes& p) {
 // Splits a ring at its repeated vertices into simple loops. CGAL's Boolean operations return
 // "relatively simple" boundaries that may touch themselves at a vertex (two uncovered parts meeting
 // at a corner); GeoJSON/OGC polygons must not, so the output is rebuilt from these loops.
+// Drops the vertices where a loop goes straight on (left behind by joins, e.g. at strip cuts).
+inline cgal::polygon without_straight_vertices(const std::vector<cgal::point>& loop) {
+  cgal::polygon out;
+  const std::size_t m = loop.size();
+  for (std::size_t i = 0; i < m; ++i)
+    if (!CGAL::collinear(loop[(i + m - 1) % m], loop[i], loop[(i + 1) % m])) out.push_back(loop[i]);
+  return out;
+}
+
 inline std::vector<cgal::polygon> simple_loops(const cgal::polygon& ring) {
   std::vector<cgal::polygon> loops;
   std::vector<cgal::point> stack;
   for (const cgal::point& p : ring.vertices()) {
     auto again = std::find(stack.begin(), stack.end(), p);
     if (again != stack.end()) {
-      loops.emplace_back(again, stack.end());
+      if (stack.end() - again >= 3) loops.push_back(without_straight_vertices({again, stack.end()}));
       stack.erase(again + 1, stack.end());
       continue;
     }
     stack.push_back(p);
   }
-  if (stack.size() >= 3) loops.emplace_back(stack.begin(), stack.end());
+  if (stack.size() >= 3) loops.push_back(without_straight_vertices(stack));
   return loops;
 }
 
@@ -149,32 +199,55 @@ inline cgal::point interior_witness(const cgal::polygon_with_holes& piece,
 
 // Checks exactly whether `route` covers the simple orthogonal polygon `r` under `model`.
 // Throws invalid_route_error for a route that is not a route in P.
-inline coverage verify(const ring& r, const std::vector<point>& route, visibility model) {
+//
+// The work is done strip by strip: P's x-range is cut into vertical strips along cell sides of
+// the vertical decomposition, and in each strip the seen rectangles are joined into one
+// Polygon_set_2 (aggregated join) whose exact area is compared with the area of P in the strip
+// (the sum of its cells' clipped areas). Every seen rectangle lies in P, so the route covers iff
+// every strip is full. CGAL's aggregated join of many adjacent rectangles grows much faster than
+// linearly (50k rectangles: 42 s; 5k: 0.4 s), so one global join would not scale; strips of a
+// bounded number of cells keep the total near-linear. Only a strip that is not full pays for the
+// difference P minus the seen set; the uncovered pieces of all strips are finally joined so that
+// the reported region does not carry the strip cuts.
+inline coverage verify(const ring& r, const std::vector<point>& route, visibility model,
+                       std::size_t cells_per_strip = 64) {
   const seen_region seen(r, route, model);
-  cgal::polygon_set seen_set;
-  std::vector<cgal::polygon> parts;
-  parts.reserve(seen.polygons().size());
-  for (const auto& poly : seen.polygons()) parts.push_back(detail::to_cgal(poly));
-  seen_set.join(parts.begin(), parts.end());  // one aggregated union
+  const vertical_decomposition& d = seen.vertical();
+  std::vector<rectangle> cells;
+  cells.reserve(d.cells().size());
+  for (const cell& c : d.cells()) cells.push_back({c.x_left, c.x_right, c.y_bottom, c.y_top});
+  const std::vector<double> sides = detail::strip_sides(d, cells_per_strip);
+  const auto seen_by_strip = detail::clip_to_strips(seen.rectangles(), sides);
+  const auto cells_by_strip = detail::clip_to_strips(cells, sides);
 
-  // Every seen polygon lies in P, so the route covers iff the union has P's area; only a route
-  // that does not cover pays for the difference P minus the union.
-  const cgal::polygon whole = detail::to_cgal(r);
-  std::vector<cgal::polygon_with_holes> seen_pieces;
-  seen_set.polygons_with_holes(std::back_inserter(seen_pieces));
-  cgal::number seen_area = 0;
-  for (const auto& piece : seen_pieces) seen_area += detail::area_of(piece);
   coverage out;
-  out.covers = seen_area == whole.area();
-  if (!out.covers) {
-    cgal::polygon_set rest(whole);
-    rest.difference(seen_set);
+  std::vector<cgal::polygon_with_holes> uncovered_parts;  // per strip, joined at the end
+  for (std::size_t j = 0; j + 1 < sides.size(); ++j) {
+    std::vector<cgal::polygon> parts;
+    for (const rectangle& q : seen_by_strip[j]) parts.push_back(detail::to_cgal(q));
+    cgal::polygon_set seen_set;
+    seen_set.join(parts.begin(), parts.end());
     std::vector<cgal::polygon_with_holes> pieces;
-    rest.polygons_with_holes(std::back_inserter(pieces));
+    seen_set.polygons_with_holes(std::back_inserter(pieces));
+    cgal::number seen_area = 0, strip_area = 0;
+    for (const auto& piece : pieces) seen_area += detail::area_of(piece);
+    for (const rectangle& q : cells_by_strip[j]) strip_area += detail::area_of(q);
+    if (seen_area == strip_area) continue;
+    std::vector<cgal::polygon> whole;
+    for (const rectangle& q : cells_by_strip[j]) whole.push_back(detail::to_cgal(q));
+    cgal::polygon_set rest;
+    rest.join(whole.begin(), whole.end());
+    rest.difference(seen_set);
+    rest.polygons_with_holes(std::back_inserter(uncovered_parts));
+  }
+  out.covers = uncovered_parts.empty();
+  if (!out.covers) {
+    cgal::polygon_set uncovered;
+    uncovered.join(uncovered_parts.begin(), uncovered_parts.end());
+    std::vector<cgal::polygon_with_holes> pieces;
+    uncovered.polygons_with_holes(std::back_inserter(pieces));
     out.uncovered = detail::with_simple_rings(pieces);
     for (const auto& piece : out.uncovered) out.uncovered_area += detail::area_of(piece);
-  }
-  if (!out.covers) {
     std::vector<cgal::number> xs, ys;
     for (std::size_t i = 0; i < r.size(); ++i) {
       xs.emplace_back(r[i].x);

@@ -37,32 +37,16 @@
 
 namespace orthowatch {
 
-// A simple orthogonal polygon as a vertex list, counter-clockwise when it has positive area.
-using orthogonal_polygon = std::vector<point>;
+// A closed axis-parallel rectangle [x_min, x_max] x [y_min, y_max] of positive area.
+struct rectangle {
+  double x_min, x_max, y_min, y_max;
+};
 
 namespace detail {
 
 inline point transposed(point p) { return {p.y, p.x}; }
 
-// Appends p to an orthogonal polygon under construction, skipping repeats and straight-through
-// vertices so that the result is a clean ring.
-inline void append_vertex(orthogonal_polygon& poly, point p) {
-  if (!poly.empty() && poly.back() == p) return;
-  while (poly.size() >= 2 && continues_straight(poly[poly.size() - 2], poly.back(), p))
-    poly.pop_back();
-  poly.push_back(p);
-}
-
-inline orthogonal_polygon closed_ring(orthogonal_polygon poly) {
-  while (poly.size() >= 2 && poly.back() == poly.front()) poly.pop_back();
-  while (poly.size() >= 3 && continues_straight(poly[poly.size() - 2], poly.back(), poly.front()))
-    poly.pop_back();
-  while (poly.size() >= 3 && continues_straight(poly.back(), poly[0], poly[1]))
-    poly.erase(poly.begin());
-  return poly;
-}
-
-// The seen region in one decomposition's frame (for D_h, everything is transposed).
+// The seen region in one decomposition's frame (for D_h everything is transposed), as rectangles.
 class seen_region_builder {
  public:
   seen_region_builder(const vertical_decomposition& d, bool transposed_frame)
@@ -83,58 +67,38 @@ class seen_region_builder {
   }
 
   // The vertical chords through the points of the segment [x1, x2] x {y} that runs through the
-  // left-to-right chain of cells `run`: the cells clipped to [x1, x2], an x-monotone polygon.
-  void add_chain(const std::vector<std::size_t>& run, double x1, double x2,
-                 std::vector<orthogonal_polygon>& out) const {
-    auto left = [&](const cell& k) { return std::max(k.x_left, x1); };
-    auto right = [&](const cell& k) { return std::min(k.x_right, x2); };
-    orthogonal_polygon poly;
-    for (std::size_t c : run) {  // lower chain, left to right
+  // chain of cells `run`: those cells clipped to [x1, x2].
+  void add_chords(const std::vector<std::size_t>& run, double x1, double x2,
+                  std::vector<rectangle>& out) const {
+    for (std::size_t c : run) {
       const cell& k = d_.cells()[c];
-      append_vertex(poly, {left(k), k.y_bottom});
-      append_vertex(poly, {right(k), k.y_bottom});
+      emit({std::max(k.x_left, x1), std::min(k.x_right, x2), k.y_bottom, k.y_top}, out);
     }
-    for (std::size_t i = run.size(); i-- > 0;) {  // upper chain, right to left
-      const cell& k = d_.cells()[run[i]];
-      append_vertex(poly, {right(k), k.y_top});
-      append_vertex(poly, {left(k), k.y_top});
-    }
-    emit(closed_ring(std::move(poly)), out);
   }
 
-  // The quadrant staircase of p: cells met by the ray from p (going right or left, just above or
-  // below p.y), clipped to the running minimum extent. `start` is p's cell for that quadrant.
+  // The quadrant staircase of p: the cells met by the ray from p (going right or left, just above
+  // or below p.y) in `start`'s direction, each clipped to the running minimum extent: the
+  // rectangles between consecutive cell sides and from p.y to that extent.
   void add_staircase(point p, std::size_t start, bool rightwards, bool upwards,
-                     std::vector<orthogonal_polygon>& out) const {
-    struct step {
-      double x_far, reach;
-    };
-    std::vector<step> steps;
+                     std::vector<rectangle>& out) const {
     double reach = upwards ? d_.cells()[start].y_top : d_.cells()[start].y_bottom;
+    double near = p.x;
     for (std::optional<std::size_t> c = start; c;
          c = d_.neighbour_at(*c, rightwards, p.y, upwards)) {
       const cell& k = d_.cells()[*c];
       reach = upwards ? std::min(reach, k.y_top) : std::max(reach, k.y_bottom);
-      steps.push_back({rightwards ? k.x_right : k.x_left, reach});
+      const double far = rightwards ? k.x_right : k.x_left;
+      emit({std::min(near, far), std::max(near, far), std::min(p.y, reach), std::max(p.y, reach)},
+           out);
+      near = far;
     }
-    // p, along the ray to the far end, then back along the steps towards p's column.
-    orthogonal_polygon poly;
-    append_vertex(poly, p);
-    append_vertex(poly, {steps.back().x_far, p.y});
-    for (std::size_t i = steps.size(); i-- > 0;) {
-      append_vertex(poly, {steps[i].x_far, steps[i].reach});
-      const double x_near = i > 0 ? steps[i - 1].x_far : p.x;
-      append_vertex(poly, {x_near, steps[i].reach});
-    }
-    emit(closed_ring(std::move(poly)), out);
   }
 
  private:
-  void emit(orthogonal_polygon poly, std::vector<orthogonal_polygon>& out) const {
-    if (poly.size() < 4) return;  // zero area
-    if (transposed_)
-      for (point& q : poly) q = transposed(q);
-    out.push_back(std::move(poly));
+  void emit(rectangle r, std::vector<rectangle>& out) const {
+    if (!(r.x_min < r.x_max) || !(r.y_min < r.y_max)) return;  // zero area
+    if (transposed_) r = {r.y_min, r.y_max, r.x_min, r.x_max};
+    out.push_back(r);
   }
 
   const vertical_decomposition& d_;
@@ -153,7 +117,7 @@ inline ring transposed_ring(const ring& r, std::vector<double>& storage) {
 }  // namespace detail
 
 // Computes the seen region V' (see the header comment) of `route` in the simple orthogonal ring
-// `r` under `model`, as a list of orthogonal polygons whose union is V'. Throws
+// `r` under `model`, as a list of rectangles inside P whose union is V'. Throws
 // invalid_route_error when the route is empty, not finite, has a diagonal segment or leaves P.
 class seen_region {
  public:
@@ -163,7 +127,9 @@ class seen_region {
     build(model);
   }
 
-  const std::vector<orthogonal_polygon>& polygons() const { return polygons_; }
+  // Rectangles whose union is V'; each lies in P.
+  const std::vector<rectangle>& rectangles() const { return rectangles_; }
+  const vertical_decomposition& vertical() const { return vertical_; }
 
  private:
   static vertical_decomposition transposed(const ring& r) {
@@ -228,7 +194,7 @@ class seen_region {
       std::optional<std::vector<std::size_t>> run;
       if (start) run = builder.cells_along(*start, p.to.x, p.from.y);
       if (!run) throw leaves(p.route_index);
-      builder.add_chain(*run, p.from.x, p.to.x, polygons_);
+      builder.add_chords(*run, p.from.x, p.to.x, rectangles_);
     }
     const auto needed = needed_quadrants();
     for (std::size_t i = 0; i < route_.size(); ++i) {
@@ -237,7 +203,8 @@ class seen_region {
         if (!found_v[iv]) continue;
         inside = true;
         if (model == visibility::rect && needed[i][quadrant])
-          in_v.add_staircase(route_[i], *found_v[iv], quadrant < 2, quadrant % 2 == 0, polygons_);
+          in_v.add_staircase(route_[i], *found_v[iv], quadrant < 2, quadrant % 2 == 0,
+                             rectangles_);
       }
       if (!inside) throw leaves(i);
     }
@@ -273,7 +240,7 @@ class seen_region {
 
   std::vector<point> route_;
   vertical_decomposition vertical_, horizontal_;
-  std::vector<orthogonal_polygon> polygons_;
+  std::vector<rectangle> rectangles_;
 };
 
 }  // namespace orthowatch

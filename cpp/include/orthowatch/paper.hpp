@@ -23,6 +23,15 @@ struct balanced_group {
   double high;            // M_g, the lowest upper edge
 };
 
+// The groups found by the scan, in the scan's own buffer (no copy: on large inputs every fresh
+// buffer costs page faults).
+struct group_table {
+  std::unique_ptr<balanced_group[]> slots;
+  std::size_t count = 0;
+  std::size_t size() const noexcept { return count; }
+  const balanced_group& operator[](std::size_t i) const noexcept { return slots[i]; }
+};
+
 // One left-to-right pass over the slabs collecting everything the paper's method needs: the
 // balanced groups (Algorithm 1) and the two trimming cuts (Algorithm 2 under "rect").
 //
@@ -63,11 +72,11 @@ class paper_scan {
   }
 
   // Closes the scan; returns the groups, and the cuts a and b through the arguments.
-  std::vector<balanced_group> finish(double& left_cut, double& right_cut) {
+  group_table finish(double& left_cut, double& right_cut) {
     slots_[closed_] = current_;
     left_cut = left_cut_found_ ? left_cut_ : current_.x_end;  // t = m - 1: a = x_m
     right_cut = right_cut_;
-    return std::vector<balanced_group>(slots_.get(), slots_.get() + closed_ + 1);
+    return {std::move(slots_), closed_ + 1};
   }
 
  private:
@@ -87,7 +96,7 @@ class paper_scan {
 };
 
 // Algorithm 3: align heights minimising the total connector length.
-inline std::vector<double> align_heights(const std::vector<balanced_group>& g) {
+inline std::vector<double> align_heights(const group_table& g) {
   const std::size_t k = g.size();
   std::vector<double> y(k);
   if (k == 1) {
@@ -106,13 +115,11 @@ inline std::vector<double> align_heights(const std::vector<balanced_group>& g) {
 // The untrimmed path Pi and the arithmetic of positions along it.
 class align_path {
  public:
-  align_path(const std::vector<balanced_group>& groups, const std::vector<double>& y) {
-    pts_.reserve(2 * groups.size());
-    ends_.reserve(groups.size());
+  align_path(const group_table& groups, const std::vector<double>& y) : groups_(&groups) {
+    pts_.resize(2 * groups.size());
     for (std::size_t g = 0; g < groups.size(); ++g) {
-      pts_.push_back({groups[g].x_start, y[g]});
-      pts_.push_back({groups[g].x_end, y[g]});
-      ends_.push_back(groups[g].x_end);
+      pts_[2 * g] = {groups[g].x_start, y[g]};
+      pts_[2 * g + 1] = {groups[g].x_end, y[g]};
     }
   }
 
@@ -123,7 +130,7 @@ class align_path {
   };
 
   const std::vector<point>& points() const { return pts_; }
-  std::size_t groups() const { return ends_.size(); }
+  std::size_t groups() const { return groups_->size(); }
   position first() const { return {0, pts_.front()}; }
   position last() const { return {pts_.size() - 2, pts_.back()}; }  // Pi has 2k >= 2 points
 
@@ -131,7 +138,7 @@ class align_path {
   position attach(double x, double y) const {
     const std::size_t g = group_reaching(x);
     const double yg = pts_[2 * g].y;
-    if (x < ends_[g] || g + 1 == groups()) return {2 * g, {x, yg}};
+    if (x < (*groups_)[g].x_end || g + 1 == groups()) return {2 * g, {x, yg}};
     const double yn = pts_[2 * g + 2].y;  // x is the connector column between g and g + 1
     const double clamped = std::clamp(y, std::min(yg, yn), std::max(yg, yn));
     return locate_on_column(g, x, clamped);
@@ -150,6 +157,16 @@ class align_path {
     return a.y < b.y ? u.at.y < v.at.y : u.at.y > v.at.y;
   }
 
+  // The same stretch as forward(u, v), made from Pi's own buffer (Pi is used up).
+  std::vector<point> take(const position& u, const position& v) && {
+    std::vector<point> out = std::move(pts_);
+    out.resize(v.seg + 1);
+    out[u.seg] = u.at;  // Pi's vertex u.seg is at or before u: replaced by u
+    out.erase(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(u.seg));
+    out.push_back(v.at);
+    return out;
+  }
+
   // Pi from u to v (u not after v): u, the vertices strictly between, v.
   std::vector<point> forward(const position& u, const position& v) const {
     std::vector<point> out;
@@ -163,9 +180,13 @@ class align_path {
  private:
   // The first group whose x-range reaches x.
   std::size_t group_reaching(double x) const {
-    const auto it = std::lower_bound(ends_.begin(), ends_.end(), x);
-    return static_cast<std::size_t>(std::min<std::ptrdiff_t>(it - ends_.begin(),
-                                                             static_cast<std::ptrdiff_t>(ends_.size()) - 1));
+    std::size_t lo = 0, hi = groups() - 1;  // the last group always reaches x
+    while (lo < hi) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if ((*groups_)[mid].x_end < x) lo = mid + 1;
+      else hi = mid;
+    }
+    return lo;
   }
   position locate_on_column(std::size_t g, double x, double y) const {
     if (y == pts_[2 * g].y) return {2 * g, {x, y}};  // the right end of align g
@@ -173,7 +194,7 @@ class align_path {
   }
 
   std::vector<point> pts_;
-  std::vector<double> ends_;  // X_g^end for every group
+  const group_table* groups_;
 };
 
 // The float route T as a stretch [from, to] of Pi (section 5 of docs/paper-algorithm.md).
@@ -233,11 +254,11 @@ namespace detail {
 inline route paper_route_from_scan(paper_scan& scan, visibility vis,
                                    const std::optional<point>& start) {
   double a, b;
-  const std::vector<balanced_group> groups = scan.finish(a, b);
-  const align_path pi(groups, align_heights(groups));
+  const group_table groups = scan.finish(a, b);
+  align_path pi(groups, align_heights(groups));
   const trimmed_stretch t = trim(pi, vis, a, b);
   if (start) return fixed_route(pi, t, *start);
-  return normalised_route(pi.forward(t.from, t.to));
+  return normalised_route(std::move(pi).take(t.from, t.to));
 }
 
 }  // namespace detail

@@ -122,3 +122,19 @@ def test_compatible_version_requests_are_accepted(prefix, tmp_path):
             FIND_LINE, f"find_package(orthowatch {version} REQUIRED)"))
         proc = _configure_consumer(source, tmp_path / f"build{i}", prefix)
         assert proc.returncode == 0, (version, proc.stdout + proc.stderr)
+
+
+CONSUMER_VERIFY = Path(__file__).resolve().parent / "cmake_consumer_verify"
+
+
+def test_verify_consumer_builds_and_runs(prefix, tmp_path):
+    """orthowatch::verify is exported with CGAL as a dependency and works downstream."""
+    cmake_dir = next(prefix.glob("*/cmake/orthowatch"))
+    assert (cmake_dir / "orthowatchVerifyTargets.cmake").is_file()
+    build = tmp_path / "verify_build"
+    configured = _configure_consumer(CONSUMER_VERIFY, build, prefix)
+    assert configured.returncode == 0, configured.stdout + configured.stderr
+    _check(["cmake", "--build", build])
+    exe = next(p for p in build.rglob("verify_consumer") if p.is_file())
+    run = _check([exe])
+    assert "route covers: 1, point covers: 0" in run.stdout

@@ -30,8 +30,10 @@ inline void translate_errors(std::exception_ptr p) {
     attrs["vertex"] = e.vertex() == orthowatch::invalid_polygon_error::no_vertex
                           ? py::object(py::none())
                           : py::object(py::int_(e.vertex()));
-    const bool monotone = dynamic_cast<const orthowatch::not_monotone_error*>(&e) != nullptr;
-    raise_python(monotone ? "NotMonotoneError" : "InvalidPolygonError", e.what(), attrs);
+    const char* cls = "InvalidPolygonError";
+    if (dynamic_cast<const orthowatch::not_monotone_error*>(&e)) cls = "NotMonotoneError";
+    if (dynamic_cast<const orthowatch::not_path_polygon_error*>(&e)) cls = "NotPathPolygonError";
+    raise_python(cls, e.what(), attrs);
   } catch (const orthowatch::invalid_start_error& e) {
     raise_python("InvalidStartError", e.what());
   } catch (const orthowatch::invalid_route_error& e) {

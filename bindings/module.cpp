@@ -88,7 +88,8 @@ void validate(const vertex_array& vertices, bool x_monotone) {
 }
 
 // The vertical decomposition of a simple orthogonal polygon: cells as an (m, 4) array of
-// x_left, x_right, y_bottom, y_top, and for each cell the indices of its right neighbours.
+// x_left, x_right, y_bottom, y_top; for each cell the indices of its right neighbours; the cells
+// in dual-path order (None if the polygon is not a path polygon); and why not (message, vertex).
 py::tuple decompose(const vertex_array& vertices) {
   if (vertices.ndim() != 2 || vertices.shape(1) != 2)
     throw orthowatch::invalid_argument_error("vertices must be an (n, 2) array");
@@ -103,6 +104,16 @@ py::tuple decompose(const vertex_array& vertices) {
     d.emplace(r);
   }
   const auto& cells = d->cells();
+  py::object path = py::none();
+  py::object why = py::none();
+  {
+    const orthowatch::ring r = orthowatch::ring::from_xy(xy, n);
+    try {
+      path = py::cast(orthowatch::dual_path(r, *d));
+    } catch (const orthowatch::not_path_polygon_error& e) {
+      why = py::make_tuple(e.what(), e.vertex());
+    }
+  }
   py::array_t<double> out({static_cast<py::ssize_t>(cells.size()), py::ssize_t{4}});
   auto m = out.mutable_unchecked<2>();
   py::list right;
@@ -113,7 +124,7 @@ py::tuple decompose(const vertex_array& vertices) {
     m(i, 3) = cells[i].y_top;
     right.append(py::cast(d->right_of(i)));
   }
-  return py::make_tuple(out, right);
+  return py::make_tuple(out, right, path, why);
 }
 
 }  // namespace
@@ -132,6 +143,6 @@ PYBIND11_MODULE(_core, m) {
         "Raise the error solve would raise for these vertices (x_monotone) or that any simple "
         "orthogonal polygon check raises.");
   m.def("vertical_decomposition", &decompose, py::arg("vertices"),
-        "Cells (m, 4) = x_left, x_right, y_bottom, y_top and right neighbours of a simple "
-        "orthogonal polygon.");
+        "Cells (m, 4) = x_left, x_right, y_bottom, y_top, right neighbours, dual-path order or "
+        "None, and (message, vertex) when not a path polygon.");
 }

@@ -149,7 +149,7 @@ def neighbours(cell_list):
 
 
 def decompose(vertices):
-    cells, right = _core.vertical_decomposition(np.ascontiguousarray(vertices, dtype=np.float64))
+    cells, right, _path, _why = _core.vertical_decomposition(np.ascontiguousarray(vertices, dtype=np.float64))
     assert cells.dtype == np.float64 and cells.ndim == 2 and cells.shape[1] == 4
     assert len(right) == len(cells)
     return [tuple(map(float, c)) for c in cells], [list(r) for r in right]

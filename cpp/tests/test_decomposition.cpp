@@ -60,3 +60,20 @@ TEST_CASE("point location honours the direction of the infinitesimal step") {
   CHECK(d.cells()[*found[3]].y_top == 1);
   CHECK_FALSE(found[4].has_value());
 }
+
+TEST_CASE("dual path of path polygons; a rectangle with three neighbours is named") {
+  // Snake: corridors [0,9]x[0,1] and [0,9]x[2,3] joined by [9,10]x[0,3] on the right.
+  const auto snake = test::flat({{0, 0}, {10, 0}, {10, 3}, {0, 3}, {0, 2}, {9, 2}, {9, 1}, {0, 1}});
+  const ring s = ring::from_xy(snake.data(), 8);
+  const vertical_decomposition ds(s);
+  const auto order = orthowatch::dual_path(s, ds);
+  REQUIRE(order.size() == 3);
+  CHECK(ds.cells()[order[0]].y_top == 1);  // the lower corridor, the end with smaller y
+  CHECK(ds.cells()[order[1]].x_left == 9);
+  // E: a spine [0,1]x[0,5] with three arms to the right.
+  const auto e = test::flat({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 2}, {3, 2}, {3, 3}, {1, 3},
+                             {1, 4}, {3, 4}, {3, 5}, {0, 5}});
+  const ring r = ring::from_xy(e.data(), 12);
+  CHECK_THROWS_AS(orthowatch::dual_path(r, vertical_decomposition(r)),
+                  orthowatch::not_path_polygon_error);
+}

@@ -20,8 +20,10 @@ from ._errors import (
     InvalidRouteError,
     InvalidStartError,
     NotMonotoneError,
+    NotPathPolygonError,
     OrthowatchError,
 )
+from ._decompose import Decomposition, decompose
 from ._generate import generate
 from ._verify_api import Coverage, as_route_array, verify
 
@@ -31,16 +33,19 @@ assert __version__ == _core_version, "the compiled core and the Python layer dis
 __all__ = [
     "ALGORITHMS",
     "Coverage",
+    "Decomposition",
     "VISIBILITY_MODELS",
     "InvalidArgumentError",
     "InvalidPolygonError",
     "InvalidRouteError",
     "InvalidStartError",
     "NotMonotoneError",
+    "NotPathPolygonError",
     "OrthowatchError",
     "Route",
     "as_route_array",
     "as_vertex_array",
+    "decompose",
     "generate",
     "reference",
     "solve",

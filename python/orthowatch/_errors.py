@@ -34,6 +34,13 @@ class NotMonotoneError(InvalidPolygonError):
     defect = "not_monotone"
 
 
+class NotPathPolygonError(InvalidPolygonError):
+    """A simple orthogonal polygon that is not a path polygon: a rectangle of its vertical
+    decomposition has three or more neighbours (the message says which and where)."""
+
+    defect = "not_path_polygon"
+
+
 class InvalidStartError(OrthowatchError, ValueError):
     """The fixed variant's start point is not a finite point on the boundary of P."""
 
@@ -53,6 +60,7 @@ __all__ = [
     "OrthowatchError",
     "InvalidPolygonError",
     "NotMonotoneError",
+    "NotPathPolygonError",
     "InvalidStartError",
     "InvalidRouteError",
     "InvalidArgumentError",

@@ -229,4 +229,57 @@ inline std::vector<std::optional<std::size_t>> vertical_decomposition::locate(
   return found;
 }
 
+// The cells in the order of the dual path, if the dual graph (cells, adjacent when they share a
+// vertical side of positive length) is a path: the polygon is then a *path polygon*. The dual
+// graph of a simple polygon's decomposition is a tree, so it is a path iff no cell has three or
+// more neighbours; otherwise not_path_polygon_error names such a cell, where it is, and a polygon
+// vertex on its boundary.
+inline std::vector<std::size_t> dual_path(const ring& r, const vertical_decomposition& d) {
+  const std::size_t m = d.cells().size();
+  auto degree = [&](std::size_t c) { return d.left_of(c).size() + d.right_of(c).size(); };
+  std::size_t end = m;  // the path starts at its end cell with the smallest (x_left, y_bottom)
+  for (std::size_t c = 0; c < m; ++c) {
+    if (degree(c) >= 3) {
+      const cell& k = d.cells()[c];
+      std::size_t vertex = 0;  // a vertex on the cell's boundary (a side is an edge or a cut)
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        const point p = r[i];
+        const bool on_x = p.x == k.x_left || p.x == k.x_right;
+        const bool on_y = p.y == k.y_bottom || p.y == k.y_top;
+        const bool in_x = k.x_left <= p.x && p.x <= k.x_right;
+        const bool in_y = k.y_bottom <= p.y && p.y <= k.y_top;
+        if ((on_x && in_y) || (on_y && in_x)) {
+          vertex = r.input_index(i);
+          break;
+        }
+      }
+      throw not_path_polygon_error(
+          vertex, "polygon is not a path polygon: the rectangle [" +
+                      detail::format_number(k.x_left) + ", " + detail::format_number(k.x_right) +
+                      "] x [" + detail::format_number(k.y_bottom) + ", " +
+                      detail::format_number(k.y_top) + "] of its vertical decomposition has " +
+                      std::to_string(degree(c)) + " neighbours (vertex " +
+                      std::to_string(vertex) + " is on its boundary)");
+    }
+    const bool smaller = end == m || d.cells()[c].x_left < d.cells()[end].x_left ||
+                         (d.cells()[c].x_left == d.cells()[end].x_left &&
+                          d.cells()[c].y_bottom < d.cells()[end].y_bottom);
+    if (degree(c) <= 1 && smaller) end = c;
+  }
+  std::vector<std::size_t> order;
+  order.reserve(m);
+  std::size_t previous = m, current = end;
+  while (order.size() < m) {
+    order.push_back(current);
+    std::size_t next = m;
+    for (const auto* side : {&d.left_of(current), &d.right_of(current)})
+      for (std::size_t n : *side)
+        if (n != previous) next = n;
+    if (next == m) break;
+    previous = current;
+    current = next;
+  }
+  return order;
+}
+
 }  // namespace orthowatch

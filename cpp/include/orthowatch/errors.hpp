@@ -24,6 +24,7 @@ enum class defect {
   spike,
   self_intersection,
   not_monotone,
+  not_path_polygon,
 };
 
 inline const char* defect_name(defect d) {
@@ -34,6 +35,7 @@ inline const char* defect_name(defect d) {
     case defect::spike: return "spike";
     case defect::self_intersection: return "self_intersection";
     case defect::not_monotone: return "not_monotone";
+    case defect::not_path_polygon: return "not_path_polygon";
   }
   return "unknown";
 }
@@ -60,6 +62,14 @@ class not_monotone_error : public invalid_polygon_error {
  public:
   not_monotone_error(std::size_t vertex, const std::string& what)
       : invalid_polygon_error(defect::not_monotone, vertex, what) {}
+};
+
+// A simple orthogonal polygon whose vertical decomposition's dual graph is not a path: some
+// rectangle has three or more neighbours.
+class not_path_polygon_error : public invalid_polygon_error {
+ public:
+  not_path_polygon_error(std::size_t vertex, const std::string& what)
+      : invalid_polygon_error(defect::not_path_polygon, vertex, what) {}
 };
 
 // The fixed variant's start point is not on the boundary of P (or is not finite).

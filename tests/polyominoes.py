@@ -122,3 +122,16 @@ def snake(rng, max_steps=20):
         cur = rng.choice(options)
         cells.append(cur)
     return set(cells)
+
+
+def cells_of_ring(ring):
+    """Rank-compress an orthogonal ring onto the unit grid: (cells, ring in ranks, X, Y)."""
+    X = sorted({x for x, _ in ring})
+    Y = sorted({y for _, y in ring})
+    rx = {x: i for i, x in enumerate(X)}
+    ry = {y: j for j, y in enumerate(Y)}
+    rr = [(rx[x], ry[y]) for x, y in ring]
+    twice = [(2 * a, 2 * b) for a, b in rr]
+    cells = {(i, j) for i in range(len(X) - 1) for j in range(len(Y) - 1)
+             if point_in_polygon((2 * i + 1, 2 * j + 1), twice)}  # fmt: skip
+    return cells, rr, X, Y

@@ -17,18 +17,9 @@ import pytest
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 from brute_coverage import covers, route_inside, uncovered_witness  # noqa: E402
+from shapes import COMB, PLUS, RECT, STAIR, U_POLY, Z_POLY  # noqa: E402
 from polyominoes import point_in_polygon, random_polyomino, trace, valid_polyomino  # noqa: E402
 
-RECT = [(0, 0), (3, 0), (3, 1), (0, 1)]
-U_POLY = [(0, 0), (3, 0), (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)]
-Z_POLY = [(0, 0), (2, 0), (2, 2), (3, 2), (3, 3), (1, 3), (1, 1), (0, 1)]
-PLUS = [(1, 0), (2, 0), (2, 1), (3, 1), (3, 2), (2, 2), (2, 3), (1, 3),
-        (1, 2), (0, 2), (0, 1), (1, 1)]  # fmt: skip
-# slabs [i, i+1] x [0, i+1], i = 0..4
-STAIR = [(0, 0), (5, 0), (5, 5), (4, 5), (4, 4), (3, 4), (3, 3), (2, 3), (2, 2), (1, 2),
-         (1, 1), (0, 1)]  # fmt: skip
-COMB = [(0, 0), (7, 0), (7, 3), (6, 3), (6, 1), (5, 1), (5, 3), (4, 3), (4, 1), (3, 1),
-        (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)]  # fmt: skip
 
 
 def in_P_pieces(q, pieces):

@@ -25,21 +25,13 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import brute_optimal as bo  # noqa: E402
 from brute_coverage import covers, route_inside  # noqa: E402
 from brute_optimal import optimum, route_bends, route_length  # noqa: E402
+from shapes import COMB, PLUS, RECT, STAIR, Z_POLY  # noqa: E402
 from polyominoes import random_polyomino, trace, valid_polyomino  # noqa: E402
 
 log = logging.getLogger(__name__)
 
-Z_POLY = [(0, 0), (2, 0), (2, 2), (3, 2), (3, 3), (1, 3), (1, 1), (0, 1)]
 # slabs [0,1]x[0,2], [1,2]x[0,4], [2,3]x[2.5,4]
 STEP = [(0, 0), (2, 0), (2, 2.5), (3, 2.5), (3, 4), (1, 4), (1, 2), (0, 2)]
-PLUS = [(1, 0), (2, 0), (2, 1), (3, 1), (3, 2), (2, 2), (2, 3), (1, 3),
-        (1, 2), (0, 2), (0, 1), (1, 1)]  # fmt: skip
-# slabs [i, i+1] x [0, i+1], i = 0..4
-STAIR = [(0, 0), (5, 0), (5, 5), (4, 5), (4, 4), (3, 4), (3, 3), (2, 3), (2, 2), (1, 2),
-         (1, 1), (0, 1)]  # fmt: skip
-COMB = [(0, 0), (7, 0), (7, 3), (6, 3), (6, 1), (5, 1), (5, 3), (4, 3), (4, 1), (3, 1),
-        (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)]  # fmt: skip
-RECT = [(0, 0), (3, 0), (3, 1), (0, 1)]
 
 
 def check(poly, vis, start=None, **kw):

@@ -40,7 +40,8 @@ from orthowatch import _core, _verify
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from polyominoes import point_in_polygon, random_polyomino, snake, trace, valid_polyomino  # noqa: E402
+from polyominoes import (  # noqa: E402
+    cells_of_ring, random_polyomino, snake, trace, valid_polyomino)
 
 # ------------------------------------------------------------------------------ brute forces
 
@@ -204,19 +205,6 @@ def coordinate_map(rng, n):
     if not (all(a < b for a, b in zip(vals, vals[1:])) or all(a > b for a, b in zip(vals, vals[1:]))):
         return coordinate_map(rng, n)
     return vals
-
-
-def cells_of_ring(ring):
-    """Rank-compress an orthogonal ring onto the unit grid: (cells, ring in ranks, X, Y)."""
-    X = sorted({x for x, _ in ring})
-    Y = sorted({y for _, y in ring})
-    rx = {x: i for i, x in enumerate(X)}
-    ry = {y: j for j, y in enumerate(Y)}
-    rr = [(rx[x], ry[y]) for x, y in ring]
-    twice = [(2 * a, 2 * b) for a, b in rr]
-    cells = {(i, j) for i in range(len(X) - 1) for j in range(len(Y) - 1)
-             if point_in_polygon((2 * i + 1, 2 * j + 1), twice)}  # fmt: skip
-    return cells, rr, X, Y
 
 
 def ccw(ring):

@@ -33,7 +33,8 @@ from orthowatch import (
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import brute_coverage  # noqa: E402
-from polyominoes import point_in_polygon, random_polyomino, snake, trace, valid_polyomino  # noqa: E402
+from polyominoes import (  # noqa: E402
+    cells_of_ring, point_in_polygon, random_polyomino, snake, trace, valid_polyomino)
 
 RECT = [(0, 0), (3, 0), (3, 1), (0, 1)]
 U_POLY = [(0, 0), (3, 0), (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)]
@@ -292,14 +293,7 @@ class GridPolygon:
 
 def grid_from_ring(ring):
     """Rank-compress an integer/float orthogonal ring onto the integer grid."""
-    X = sorted({x for x, _ in ring})
-    Y = sorted({y for _, y in ring})
-    rx = {x: i for i, x in enumerate(X)}
-    ry = {y: j for j, y in enumerate(Y)}
-    rr = [(rx[x], ry[y]) for x, y in ring]
-    twice = [(2 * a, 2 * b) for a, b in rr]
-    cells = {(i, j) for i in range(len(X) - 1) for j in range(len(Y) - 1)
-             if point_in_polygon((2 * i + 1, 2 * j + 1), twice)}  # fmt: skip
+    cells, rr, X, Y = cells_of_ring(ring)
     return GridPolygon(cells, rr), X, Y
 
 

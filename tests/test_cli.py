@@ -14,6 +14,8 @@ import pytest
 import orthowatch
 
 U = [[0, 0], [3, 0], [3, 3], [2, 3], [2, 1], [1, 1], [1, 3], [0, 3]]
+E_RIGHT = [[0, 0], [3, 0], [3, 1], [1, 1], [1, 2], [3, 2], [3, 3], [1, 3], [1, 4], [3, 4],
+           [3, 5], [0, 5]]
 C_RIGHT = [[0, 0], [3, 0], [3, 1], [1, 1], [1, 2], [3, 2], [3, 3], [0, 3]]
 # Routes of U, worked out from docs/paper-algorithm.md: slabs [0,1]x[0,3], [1,2]x[0,1],
 # [2,3]x[0,3] form one group with corridor [0, 1], so y_1 = M_1 = 1 and Pi = (0,1), (3,1).
@@ -216,9 +218,10 @@ BAD_FILES = {
               ["spike", "vertex 3"]),
     "nan": ('{"vertices": [[0, 0], [NaN, 0], [1, 1], [0, 1]]}', ["non-finite", "vertex 1"]),
     "infinity": ('{"vertices": [[0, 0], [1e400, 0], [1e400, 1], [0, 1]]}', ["non-finite"]),
-    "not_monotone": (json.dumps({"vertices": C_RIGHT}), ["not x-monotone"]),
-    "not_monotone_geojson": (json.dumps({"type": "Polygon", "coordinates": [closed(C_RIGHT)]}),
-                             ["not x-monotone"]),
+    # A spine with three arms: neither x-monotone nor a path polygon (C_RIGHT is a path polygon).
+    "not_monotone": (json.dumps({"vertices": E_RIGHT}), ["not a path polygon"]),
+    "not_monotone_geojson": (json.dumps({"type": "Polygon", "coordinates": [closed(E_RIGHT)]}),
+                             ["not a path polygon"]),
     "hole": (json.dumps({"type": "Polygon", "coordinates": [closed([[0, 0], [9, 0], [9, 9], [0, 9]]),
                                                             closed([[2, 2], [3, 2], [3, 3], [2, 3]])]}),
              ["hole"]),

@@ -22,6 +22,7 @@ from orthowatch import (
     InvalidPolygonError,
     InvalidStartError,
     NotMonotoneError,
+    NotPathPolygonError,
     OrthowatchError,
     reference,
 )
@@ -40,6 +41,7 @@ KEYWORD = {
     "spike": "spike",
     "self_intersection": "not simple",
     "not_monotone": "not x-monotone",
+    "not_path_polygon": "not a path polygon",
 }
 
 
@@ -110,6 +112,8 @@ def _check_error(err, verts, defect):
     assert KEYWORD[defect] in msg, msg
     if defect == "not_monotone":
         assert type(err) is NotMonotoneError
+    elif defect == "not_path_polygon":
+        assert type(err) is NotPathPolygonError and isinstance(err, NotMonotoneError)
     else:
         assert type(err) is InvalidPolygonError
     assert isinstance(err, ValueError) and isinstance(err, OrthowatchError)
@@ -144,6 +148,11 @@ C_LEFT = [(0, 0), (3, 0), (3, 3), (0, 3), (0, 2), (2, 2), (2, 1), (0, 1)]
 # A simple spiral (checked in test_spiral_and_c_shapes_are_simple_but_not_monotone).
 SPIRAL = [(0, 0), (5, 0), (5, 5), (1, 5), (1, 2), (3, 2), (3, 3), (2, 3), (2, 4), (4, 4),
           (4, 1), (0, 1)]
+# C shapes and spirals are path polygons, which solve accepts; these are not: a spine with three
+# arms (to the right, or mirrored), whose spine rectangle has three neighbours.
+E_RIGHT = [(0, 0), (3, 0), (3, 1), (1, 1), (1, 2), (3, 2), (3, 3), (1, 3), (1, 4), (3, 4),
+           (3, 5), (0, 5)]
+E_LEFT = [(-x, y) for x, y in E_RIGHT][::-1]
 
 
 def _vertical_line_pieces(verts, x):
@@ -229,18 +238,26 @@ def test_spike_at_every_position_including_the_seam(shift):
     assert err.vertex == tip
 
 
-@pytest.mark.parametrize("verts", [C_RIGHT, C_LEFT, SPIRAL], ids=["C_right", "C_left", "spiral"])
-def test_not_monotone(verts):
+@pytest.mark.parametrize("verts", [E_RIGHT, E_LEFT], ids=["E_right", "E_left"])
+def test_not_monotone_and_not_a_path_polygon(verts):
     for form in (verts, verts[::-1], np.array(verts, dtype=np.float64)):
         err = _catch(form)
-        _check_error(err, list(form), "not_monotone")
+        _check_error(err, list(form), "not_path_polygon")
 
 
-def test_not_monotone_vertex_is_on_the_notch():
-    # C open to the right: vertices 2..5 ((3,1), (1,1), (1,2), (3,2)) bound the notch that
-    # makes vertical lines x in (1, 3] meet P twice; the named vertex must be one of them.
-    assert _catch(C_RIGHT).vertex in {2, 3, 4, 5}
-    assert _catch(C_LEFT).vertex in {4, 5, 6, 7}
+def test_not_path_polygon_vertex_is_on_the_spine():
+    # The spine [0,1] x [0,5] (mirrored: [-1,0] x [0,5]) has the three arms as neighbours; the
+    # named vertex lies on its boundary.
+    for verts in (E_RIGHT, E_LEFT):
+        x, y = verts[_catch(verts).vertex]
+        assert abs(x) <= 1 and 0 <= y <= 5
+
+
+@pytest.mark.parametrize("verts", [C_RIGHT, C_LEFT, SPIRAL], ids=["C_right", "C_left", "spiral"])
+def test_path_polygons_that_are_not_monotone_are_solved(verts):
+    for visibility in ("rect", "axis"):
+        route = orthowatch.solve(verts, visibility=visibility)
+        assert covers(verts, route.points.tolist(), visibility)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -254,9 +271,8 @@ NAMED_CASES = {
     "loop": (LOOP_TOUCH, "self_intersection"),
     "spike": (SPIKE, "spike"),
     "spike_up": (SPIKE_UP, "spike"),
-    "C_right": (C_RIGHT, "not_monotone"),
-    "C_left": (C_LEFT, "not_monotone"),
-    "spiral": (SPIRAL, "not_monotone"),
+    "E_right": (E_RIGHT, "not_path_polygon"),
+    "E_left": (E_LEFT, "not_path_polygon"),
 }
 
 
@@ -393,10 +409,10 @@ def test_large_comb_is_rejected_as_not_monotone(ragged, mirror):
     assert len(comb) == 10**5
     if mirror:
         comb = np.ascontiguousarray(comb * np.array([-1, 1]))
-    with pytest.raises(NotMonotoneError) as info:
+    with pytest.raises(NotMonotoneError) as info:  # a NotPathPolygonError: the spine has 25k arms
         orthowatch.solve(comb)
     err = info.value
-    assert err.defect == "not_monotone" and 0 <= err.vertex < len(comb)
+    assert err.defect == "not_path_polygon" and 0 <= err.vertex < len(comb)
     x, y = comb[err.vertex]
     assert f"vertex {err.vertex} ({_fmt(x)}, {_fmt(y)})" in str(err)
 
@@ -495,14 +511,20 @@ def test_random_walks_solve_or_raise_invalid_polygon(verts, visibility):
         route = orthowatch.solve(verts, visibility=visibility)
     except InvalidPolygonError as err:  # NotMonotoneError included
         assert err.defect in KEYWORD
-        assert isinstance(err, NotMonotoneError) == (err.defect == "not_monotone")
+        assert isinstance(err, NotMonotoneError) == (err.defect in ("not_monotone",
+                                                                    "not_path_polygon"))
         _check_error(err, verts, err.defect)
         with pytest.raises(ValueError):  # the independent reference rejects it too
             reference.solve(verts, visibility=visibility)
         return
-    # Accepted: it must be a valid polygon for the reference as well, with the same route,
-    # and the route must cover P (exact brute force).
-    ref = reference.solve(verts, visibility=visibility)
+    # Accepted: the route must cover P (exact brute force); for an x-monotone polygon it must
+    # also be the reference's route (path polygons that are not x-monotone have no reference).
+    assert covers(verts, route.points.tolist(), visibility)
+    try:
+        ref = reference.solve(verts, visibility=visibility)
+    except ValueError as err:
+        assert "not x-monotone" in str(err)
+        return
     assert route.points.tolist() == [list(p) for p in ref.points]
     assert route.bends == ref.bends and route.length == float(ref.length)
     assert covers(verts, route.points.tolist(), visibility)

@@ -51,3 +51,10 @@ def test_note7_paper_route_is_not_minimum():
     # 0-bend routes that cover: x = 1.5 from y = 0 to 3 (axis), {1.5} x [1, 2] (rect).
     assert brute_coverage.covers(Z, [(1.5, 0), (1.5, 3)], "axis")
     assert brute_coverage.covers(Z, [(1.5, 1), (1.5, 2)], "rect")
+
+
+def test_note8_path_polygon_vertical_joins_leave_the_reflex_rectangle_unseen():
+    snake = [(0, 0), (10, 0), (10, 3), (0, 3), (0, 2), (9, 2), (9, 1), (0, 1)]
+    for printed in ([(0, 1), (9, 1), (9, 3), (0, 3)], [(0, 1), (9, 1), (9, 2), (0, 2)]):
+        assert brute_coverage.uncovered_witness(snake, printed, "axis") is not None
+    assert_covers(np.array(snake), orthowatch.solve(snake, visibility="axis"))

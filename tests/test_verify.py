@@ -498,6 +498,10 @@ def test_random_against_brute_force():
         if rng.random() < 0.3:
             routes.append(("covering-shifted", shifted(rng, full)))
         try:
+            orthowatch._core.validate(np.array(polygon, dtype=np.float64), True)
+        except NotMonotoneError:
+            stats["not_x_monotone_polygons"] += 1
+        try:  # path polygons that are not x-monotone are solved too
             for vis in ("rect", "axis"):
                 r = orthowatch.solve(polygon, visibility=vis)
                 stats["solve_routes"] += 1
@@ -509,8 +513,8 @@ def test_random_against_brute_force():
                     routes.append(("solve-shifted", shifted(rng, idx)))
                 else:
                     routes.append(("solve-raw", pts))
-        except NotMonotoneError:
-            stats["not_x_monotone_polygons"] += 1
+        except NotMonotoneError:  # neither x-monotone nor a path polygon
+            pass
 
         for kind, route in routes:
             if kind == "solve-raw":
@@ -620,8 +624,9 @@ def test_comb_u_turn_axis():
 
 
 def test_c_polygon_not_monotone():
-    with pytest.raises(NotMonotoneError):
-        orthowatch.solve(C_POLY)
+    # Not x-monotone but a path polygon: solve covers it (the autouse fixture verifies it too).
+    for vis in ("rect", "axis"):
+        verify_checked(C_POLY, orthowatch.solve(C_POLY, visibility=vis).points.tolist(), vis, True)
     # rect: the bar segment x = 1/2, y in [1, 2]: a bottom-arm point clamps to (1/2, 1) and its
     # rectangle lies in the bottom arm; the top arm likewise; bar points see along their column.
     verify_checked(C_POLY, [(0.5, 1), (0.5, 2)], "rect", True)
@@ -646,8 +651,8 @@ SPIRAL_CELLS = ({(i, 0) for i in range(5)} | {(4, j) for j in range(5)} | {(i, 4
 def test_spiral():
     assert valid_polyomino(SPIRAL_CELLS)
     spiral = trace(SPIRAL_CELLS)
-    with pytest.raises(NotMonotoneError):
-        orthowatch.solve(spiral)
+    for vis in ("rect", "axis"):  # a path polygon: solve covers it
+        verify_checked(spiral, orthowatch.solve(spiral, visibility=vis).points.tolist(), vis, True)
     # Corridor of width 1: bottom row, right column, top row, left column x in [0,1] for
     # y in [2,5], and the inner arm [1,3] x [2,3].
     # rect, the centre line through every corridor cell: a point q of a cell clamps onto the

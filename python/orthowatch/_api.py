@@ -165,11 +165,14 @@ def solve(
     algorithm: str = "paper",
     start: Optional[Sequence[float]] = None,
 ) -> Route:
-    """A route that covers the x-monotone orthogonal polygon under the chosen visibility model.
+    """A route that covers the polygon under the chosen visibility model.
+
+    The polygon must be x-monotone or a path polygon (the dual graph of its vertical
+    decomposition is a path); docs/paper-algorithm.md gives the method for both.
 
     ``visibility`` is ``"rect"`` (r-visibility) or ``"axis"``; ``algorithm`` is ``"paper"``;
     ``start`` (fixed variant) is a point on the boundary of P where the route must begin.
-    Raises InvalidPolygonError / NotMonotoneError (naming the defect and the vertex index),
+    Raises InvalidPolygonError / NotPathPolygonError (naming the defect and the vertex index),
     InvalidStartError, or InvalidArgumentError.
     """
     _check_option("visibility", visibility, VISIBILITY_MODELS)

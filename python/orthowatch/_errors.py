@@ -34,9 +34,10 @@ class NotMonotoneError(InvalidPolygonError):
     defect = "not_monotone"
 
 
-class NotPathPolygonError(InvalidPolygonError):
-    """A simple orthogonal polygon that is not a path polygon: a rectangle of its vertical
-    decomposition has three or more neighbours (the message says which and where)."""
+class NotPathPolygonError(NotMonotoneError):
+    """A simple orthogonal polygon that is neither x-monotone nor a path polygon: a rectangle of
+    its vertical decomposition has three or more neighbours (the message says which and where).
+    It is a NotMonotoneError too, so code written for x-monotone-only solving still catches it."""
 
     defect = "not_path_polygon"
 

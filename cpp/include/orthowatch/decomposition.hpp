@@ -242,6 +242,7 @@ inline std::vector<std::size_t> dual_path(const ring& r, const vertical_decompos
     if (degree(c) >= 3) {
       const cell& k = d.cells()[c];
       std::size_t vertex = 0;  // a vertex on the cell's boundary (a side is an edge or a cut)
+      point where = r[0];
       for (std::size_t i = 0; i < r.size(); ++i) {
         const point p = r[i];
         const bool on_x = p.x == k.x_left || p.x == k.x_right;
@@ -250,6 +251,7 @@ inline std::vector<std::size_t> dual_path(const ring& r, const vertical_decompos
         const bool in_y = k.y_bottom <= p.y && p.y <= k.y_top;
         if ((on_x && in_y) || (on_y && in_x)) {
           vertex = r.input_index(i);
+          where = p;
           break;
         }
       }
@@ -259,7 +261,8 @@ inline std::vector<std::size_t> dual_path(const ring& r, const vertical_decompos
                       "] x [" + detail::format_number(k.y_bottom) + ", " +
                       detail::format_number(k.y_top) + "] of its vertical decomposition has " +
                       std::to_string(degree(c)) + " neighbours (vertex " +
-                      std::to_string(vertex) + " is on its boundary)");
+                      std::to_string(vertex) + " " + detail::format_point(where) +
+                      " is on its boundary)");
     }
     const bool smaller = end == m || d.cells()[c].x_left < d.cells()[end].x_left ||
                          (d.cells()[c].x_left == d.cells()[end].x_left &&

@@ -62,14 +62,19 @@ class not_monotone_error : public invalid_polygon_error {
  public:
   not_monotone_error(std::size_t vertex, const std::string& what)
       : invalid_polygon_error(defect::not_monotone, vertex, what) {}
+
+ protected:
+  not_monotone_error(defect d, std::size_t vertex, const std::string& what)
+      : invalid_polygon_error(d, vertex, what) {}
 };
 
-// A simple orthogonal polygon whose vertical decomposition's dual graph is not a path: some
-// rectangle has three or more neighbours.
-class not_path_polygon_error : public invalid_polygon_error {
+// A simple orthogonal polygon that is neither x-monotone nor a path polygon (its vertical
+// decomposition's dual graph is not a path: some rectangle has three or more neighbours). It is a
+// not_monotone_error too, so handlers written for x-monotone-only solving still catch it.
+class not_path_polygon_error : public not_monotone_error {
  public:
   not_path_polygon_error(std::size_t vertex, const std::string& what)
-      : invalid_polygon_error(defect::not_path_polygon, vertex, what) {}
+      : not_monotone_error(defect::not_path_polygon, vertex, what) {}
 };
 
 // The fixed variant's start point is not on the boundary of P (or is not finite).

@@ -17,6 +17,7 @@
 
 #include "errors.hpp"
 #include "paper.hpp"
+#include "path.hpp"
 #include "polygon.hpp"
 #include "route.hpp"
 #include "slabs.hpp"
@@ -45,8 +46,19 @@ struct solve_options {
 };
 
 // Solves for `n` vertices given as interleaved x, y doubles. The memory is only read.
+//
+// x-monotone polygons take the O(n) path; a simple polygon that is not x-monotone is solved as a
+// path polygon (path.hpp) if it is one, else not_path_polygon_error says which rectangle of its
+// vertical decomposition has three or more neighbours.
 inline route solve(const double* xy, std::size_t n, const solve_options& options = {}) {
-  return paper_route(ring::from_xy(xy, n), options.model, options.start);
+  const ring r = ring::from_xy(xy, n);
+  try {
+    return paper_route(r, options.model, options.start);
+  } catch (const not_path_polygon_error&) {
+    throw;
+  } catch (const not_monotone_error&) {
+    return paper_route_path(r, options.model, options.start);
+  }
 }
 
 // Solves for any container of points with x and y accessible as p[0], p[1] (std::array, ...).

@@ -73,6 +73,7 @@ class leg_path {
 // Returns the legs and the paper's cuts in the run's own frame mapped back to x.
 struct run_legs {
   std::vector<leg> legs;
+  std::vector<std::size_t> leg_of_cell;  // for each cell of the run, the leg traversing it
   double start_cut, end_cut;  // where Algorithm 2 would trim the run's start and end (rect)
 };
 
@@ -95,6 +96,12 @@ inline run_legs legs_of_run(const vertical_decomposition& d, const std::vector<s
   run_legs out;
   for (std::size_t g = 0; g < groups.size(); ++g)
     out.legs.push_back({dir * groups[g].x_start, dir * groups[g].x_end, y[g]});
+  // Groups are consecutive runs of cells, in order: one pass pairs each cell with its group.
+  std::size_t g = 0;
+  for (std::size_t i = 0; i < run.size(); ++i) {
+    while (groups[g].x_end < xr[i]) ++g;
+    out.leg_of_cell.push_back(g);
+  }
   // Right cut of the last group: b' = max(b, X_k^start) (docs/paper-notes.md, note 4).
   out.start_cut = dir * a;
   out.end_cut = dir * std::max(b, groups[groups.size() - 1].x_start);
@@ -141,17 +148,7 @@ inline route paper_route_path(const ring& r, visibility vis, const std::optional
     const int dir = k + 1 < m ? step(k) : step(k - 1);
     const std::vector<std::size_t> run(order.begin() + k, order.begin() + end + 1);
     detail::run_legs rl = detail::legs_of_run(d, run, dir);
-    for (std::size_t c : run) {  // the group (leg) whose x-range holds the cell
-      const double mid_lo = cells[c].x_left, mid_hi = cells[c].x_right;
-      for (std::size_t g = 0; g < rl.legs.size(); ++g) {
-        const double a = std::min(rl.legs[g].x_from, rl.legs[g].x_to);
-        const double b = std::max(rl.legs[g].x_from, rl.legs[g].x_to);
-        if (a <= mid_lo && mid_hi <= b) {
-          leg_of_cell[c] = legs.size() + g;
-          break;
-        }
-      }
-    }
+    for (std::size_t i = 0; i < run.size(); ++i) leg_of_cell[run[i]] = legs.size() + rl.leg_of_cell[i];
     if (first_run) {
       start_cut = rl.start_cut;
       first_run = false;

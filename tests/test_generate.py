@@ -207,3 +207,35 @@ def test_argument_errors():
     with pytest.raises(TypeError):
         generate(slabs=True)
     assert generate(np.int64(8)).shape == (8, 2)
+
+
+# ---------------------------------------------------------------------------------------------
+# kind="snake": path polygons that are not x-monotone
+# ---------------------------------------------------------------------------------------------
+
+
+def test_snakes_are_path_polygons_that_are_not_x_monotone():
+    import orthowatch
+
+    for n in range(8, 400, 4):
+        for seed in range(3):
+            v = generate(n, kind="snake", seed=seed)
+            assert v.shape == (n, 2) and v.dtype == np.int64 and v.flags.c_contiguous
+            orthowatch._core.validate(v.astype(np.float64), False)  # simple, else it raises
+            with pytest.raises(orthowatch.NotMonotoneError):
+                orthowatch._core.validate(v.astype(np.float64), True)
+            assert orthowatch.decompose(v).is_path
+            x, y = v[:, 0].astype(object), v[:, 1].astype(object)
+            assert sum(x * np.roll(y, -1) - np.roll(x, -1) * y) > 0  # counter-clockwise
+
+
+def test_snake_arguments_and_determinism():
+    assert (generate(40, kind="snake", seed=7) == generate(40, kind="snake", seed=7)).all()
+    assert not np.array_equal(generate(40, kind="snake", seed=7), generate(40, kind="snake", seed=8))
+    for bad in (6, 10, 0):
+        with pytest.raises(ValueError):
+            generate(bad, kind="snake")
+    with pytest.raises(TypeError):
+        generate(slabs=3, kind="snake")
+    with pytest.raises(ValueError):
+        generate(8, kind="spiral")

@@ -97,3 +97,14 @@ def test_path_polygons_fixed_variant(visibility):
             points = route.points.tolist()
             assert points[0] == [float(start[0]), float(start[1])]
             assert brute_coverage.covers(ring, points, visibility)
+
+
+@pytest.mark.parametrize("n", [8, 40, 400, 4000])
+def test_generated_snakes_cover(n):
+    vertices = orthowatch.generate(n, kind="snake", seed=n)
+    for visibility in ("rect", "axis"):
+        route = orthowatch.solve(vertices, visibility=visibility)  # verified by the fixture
+        assert orthowatch.verify(vertices, route, visibility=visibility).covers
+        start = tuple(vertices[n // 2].tolist())
+        fixed = orthowatch.solve(vertices, visibility=visibility, start=start)
+        assert fixed.points[0].tolist() == list(start)

@@ -37,14 +37,29 @@ def _as_count(value: object, name: str) -> int:
 
 
 def generate(n_vertices: int | None = None, *, slabs: int | None = None,
-             seed: int = 0) -> np.ndarray:
-    """A random x-monotone orthogonal polygon as a C-contiguous (n, 2) int64 array (CCW).
+             seed: int = 0, kind: str = "monotone") -> np.ndarray:
+    """A random orthogonal polygon as a C-contiguous (n, 2) int64 array (CCW).
 
-    Give exactly one of ``n_vertices`` (benchmarks: an even count >= 6; every interior slab
-    boundary changes exactly one chain, so the polygon has n_vertices / 2 - 1 slabs) or
-    ``slabs`` (tests: small polygons, >= 1 slab, where either chain or both may change at a
-    boundary and coordinates come from a small range). The same seed gives the same polygon.
+    ``kind="monotone"`` (default), an x-monotone polygon: give exactly one of ``n_vertices``
+    (benchmarks: an even count >= 6; every interior slab boundary changes exactly one chain, so
+    the polygon has n_vertices / 2 - 1 slabs) or ``slabs`` (tests: small polygons, >= 1 slab,
+    where either chain or both may change at a boundary and coordinates come from a small
+    range).
+
+    ``kind="snake"``, a path polygon that is not x-monotone: ``n_vertices`` (a multiple of 4,
+    >= 8) gives n_vertices / 4 horizontal corridors of random heights and gaps, joined
+    alternately at the right and the left end by connectors of random widths (vectorised, up to
+    10^7 vertices). The same seed gives the same polygon.
     """
+    if kind == "snake":
+        if n_vertices is None or slabs is not None:
+            raise TypeError("generate(kind='snake') needs n_vertices and no slabs")
+        n = _as_count(n_vertices, "n_vertices")
+        if n < 8 or n % 4:
+            raise ValueError(f"n_vertices must be a multiple of 4 and >= 8, got {n}")
+        return _snake_polygon(n // 4, np.random.default_rng(_as_count(seed, "seed")))
+    if kind != "monotone":
+        raise ValueError(f"unknown kind {kind!r} (expected 'monotone' or 'snake')")
     if (n_vertices is None) == (slabs is None):
         raise TypeError("generate() needs exactly one of n_vertices or slabs")
     seed = _as_count(seed, "seed")
@@ -176,3 +191,42 @@ def _slab_vertices(x: List[int], lo: List[int], hi: List[int]) -> np.ndarray:
             points += [(x[t], hi[t]), (x[t], hi[t - 1])]
     points.append((x[0], hi[0]))
     return np.ascontiguousarray(np.array(points, dtype=np.int64))
+
+
+# --------------------------------------------------------------------------------------------
+# kind="snake"
+# --------------------------------------------------------------------------------------------
+
+
+def _snake_polygon(rows: int, rng: np.random.Generator) -> np.ndarray:
+    """Corridors [0, W] x [b_r, t_r], r = 0..rows-1, joined by connector r between rows r and
+    r + 1: on the right (x in [W - c_r, W]) for even r, on the left ([0, c_r]) for odd r.
+    Coordinates stay below 2**53 up to 10^15 rows.
+
+    Counter-clockwise: the right side going up is straight across a right connector and has a
+    notch (W, t_r), (c_r, t_r), (c_r, b_{r+1}), (W, b_{r+1}) at each left connector; the top edge;
+    the left side going down, with the mirror notch at each right connector; the bottom edge.
+    That is 4 * rows vertices.
+    """
+    width = int(rng.integers(3, 12))
+    heights = rng.integers(1, 4, size=rows)
+    gaps = rng.integers(1, 3, size=max(rows - 1, 0))
+    bottom = np.concatenate(([0], np.cumsum(heights[:-1] + gaps)))
+    top = bottom + heights
+    # 1 <= c_r <= (W - 1) / 2: a left and a right connector never share a column, so no column
+    # runs through more than two corridors and the dual graph stays a path.
+    conn = rng.integers(1, (width - 1) // 2 + 1, size=max(rows - 1, 0))
+    odd = np.arange(1, rows - 1, 2)   # left connectors: notches on the right side
+    even = np.arange(0, rows - 1, 2)  # right connectors: notches on the left side
+    w = np.full(len(odd), width)
+    right_notches = np.stack([
+        np.stack([w, top[odd]], 1), np.stack([conn[odd], top[odd]], 1),
+        np.stack([conn[odd], bottom[odd + 1]], 1), np.stack([w, bottom[odd + 1]], 1)], 1)
+    z = np.zeros(len(even), dtype=np.int64)
+    left_notches = np.stack([
+        np.stack([z, bottom[even + 1]], 1), np.stack([width - conn[even], bottom[even + 1]], 1),
+        np.stack([width - conn[even], top[even]], 1), np.stack([z, top[even]], 1)], 1)[::-1]
+    ring = np.concatenate([
+        [[width, 0]], right_notches.reshape(-1, 2), [[width, top[-1]], [0, top[-1]]],
+        left_notches.reshape(-1, 2), [[0, 0]]]).astype(np.int64)
+    return np.ascontiguousarray(ring)

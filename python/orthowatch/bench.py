@@ -13,6 +13,9 @@ size's own):
 Times are the minimum over repeats. Targets (issue 2): ratio <= 10 and py/cpp <= 1.3 for
 n >= 10^5; ns/vertex flat within 2x from 10^4 to 10^7.
 
+``python -m orthowatch.bench --path`` prints the solve time on snakes (path polygons that are not
+x-monotone, ``generate(kind="snake")``) for n = 10^3 ... 10^6.
+
 ``python -m orthowatch.bench --verify`` prints instead, for n = 10^2 ... 10^5, the time of
 ``orthowatch.verify`` (exact, CGAL) on the paper's route under both models (target: <= 2 s at
 10^4 vertices, near-linear growth), with the route's size and time per vertex.
@@ -106,16 +109,40 @@ def verify_table(sizes: List[int]) -> None:
                   f"{seconds / len(vertices) * 1e6:>10.2f} {str(coverage.covers):>7}", flush=True)
 
 
+PATH_SIZES = [10**3, 10**4, 10**5, 10**6]
+
+
+def path_table(sizes: List[int], repeat: int) -> None:
+    """Decomposition + solve on snakes (path polygons that are not x-monotone)."""
+    from . import _core
+    from ._generate import generate
+
+    print("orthowatch.bench --path: solve on generate(kind='snake') (decomposition, dual path, "
+          "route; C++ core time, min of repeats)")
+    print(f"{'n':>9} {'model':>6} {'route pts':>10} {'cpp ms':>9} {'ns/vertex':>10}")
+    for n in sizes:
+        vertices = np.ascontiguousarray(generate(n - n % 4, kind="snake", seed=n), np.float64)
+        for model in ("rect", "axis"):
+            runs = [_core.solve_timed(vertices, model, "paper") for _ in range(repeat)]
+            seconds = min(r[3] for r in runs)
+            print(f"{len(vertices):>9d} {model:>6} {len(runs[0][0]):>10d} {seconds * 1e3:>9.3f} "
+                  f"{seconds / len(vertices) * 1e9:>10.1f}", flush=True)
+
+
 def main(argv: List[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m orthowatch.bench")
     parser.add_argument("--sizes", type=int, nargs="+", default=DEFAULT_SIZES)
     parser.add_argument("--repeat", type=int, default=7)
     parser.add_argument("--visibility", choices=("rect", "axis"), default="rect")
     parser.add_argument("--verify", action="store_true", help="benchmark orthowatch.verify")
+    parser.add_argument("--path", action="store_true", help="benchmark path polygons (snakes)")
     parser.add_argument("--one", type=int, help=argparse.SUPPRESS)  # child process mode
     args = parser.parse_args(argv)
     if args.verify:
         verify_table(args.sizes if args.sizes != DEFAULT_SIZES else VERIFY_SIZES)
+        return 0
+    if args.path:
+        path_table(args.sizes if args.sizes != DEFAULT_SIZES else PATH_SIZES, args.repeat)
         return 0
     if args.one is not None:
         print(json.dumps(measure_one(args.one, args.repeat, args.visibility)))

@@ -138,21 +138,23 @@ inline void vertical_decomposition::process_column(double x,
   });
   touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
 
-  // 2. The new intervals: touched intervals minus closing spans, plus opening spans.
-  std::vector<interval> pieces;
-  for (std::size_t c : touched) pieces.push_back({cells_[c].y_bottom, cells_[c].y_top});
-  for (const vertical_edge& e : edges) {
-    if (e.opens) continue;
-    std::vector<interval> next;
-    for (const interval& p : pieces) {
-      if (e.y_high <= p.bottom || e.y_low >= p.top) {
-        next.push_back(p);
-        continue;
-      }
-      if (p.bottom < e.y_low) next.push_back({p.bottom, e.y_low});
-      if (e.y_high < p.top) next.push_back({e.y_high, p.top});
+  // 2. The new intervals: touched intervals minus closing spans, plus opening spans. Each closing
+  //    span lies inside one touched interval; both lists are sorted by y, so one merge-like pass
+  //    (a column may carry many edges: a snake has one at x = 0 per corridor).
+  std::vector<interval> closing, pieces;
+  for (const vertical_edge& e : edges)
+    if (!e.opens) closing.push_back({e.y_low, e.y_high});
+  std::sort(closing.begin(), closing.end(),
+            [](const interval& a, const interval& b) { return a.bottom < b.bottom; });
+  std::size_t next_span = 0;
+  for (std::size_t c : touched) {
+    double from = cells_[c].y_bottom;
+    const double to = cells_[c].y_top;
+    for (; next_span < closing.size() && closing[next_span].bottom < to; ++next_span) {
+      if (from < closing[next_span].bottom) pieces.push_back({from, closing[next_span].bottom});
+      from = std::max(from, closing[next_span].top);
     }
-    pieces.swap(next);
+    if (from < to) pieces.push_back({from, to});
   }
   for (const vertical_edge& e : edges)
     if (e.opens) pieces.push_back({e.y_low, e.y_high});

@@ -1,0 +1,251 @@
+"""The staircase normal form of docs/optimal.md (Theorem 1, "rect", float variant), as code.
+
+Given any covering route R of an x-monotone polygon P under "rect", ``staircase_from_route``
+builds the x-monotone staircase S of the proof: it starts at the universal left witness
+(a, h_L), runs along the left ray of a witness w_L of the leftmost column's rectangle, follows R
+*eagerly* from w_L to a witness w_R of the rightmost column's rectangle, and ends along the
+right ray of w_R at the universal right witness (b, h_R).  The theorem says S covers P, has no
+more bends than R and is no longer; test_normal_form.py checks exactly that, with the exact
+brute-force checker, on many routes.
+
+Independent of the solver: standard library only (the column arithmetic comes from
+end_constraints.py, which is itself checked against the brute force).  All arithmetic is on
+Fractions.
+
+Notation as in end_constraints.py: columns (x0, x1, l, u); a route is a list of points.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+from end_constraints import _column_at, _reach_left, _reach_right, columns
+
+__all__ = ["staircase_from_route", "simplify", "targets", "eager_follower"]
+
+
+def _sgn(v) -> int:
+    return (v > 0) - (v < 0)
+
+
+def simplify(pts):
+    """Drop repeated points and straight-through middle points (a U-turn stays)."""
+    out = []
+    for p in pts:
+        if out and out[-1] == p:
+            continue
+        if len(out) >= 2:
+            a, b = out[-2], out[-1]
+            if (_sgn(b[0] - a[0]), _sgn(b[1] - a[1])) == (_sgn(p[0] - b[0]), _sgn(p[1] - b[1])):
+                out[-1] = p
+                continue
+        out.append(p)
+    return out
+
+
+def targets(cols, a, b):
+    """The two target boxes (x0, x1, y0, y1) of the proof for a route with x-extent [a, b].
+
+    T_L: if a column lies left of a, the leftmost column's rectangle [a, X_0] x I_0 (every point
+    of it at x = a watches every column left of a); otherwise the section of P at x = a.
+    T_R symmetrically with the rightmost column.
+    """
+    x_min, x_max = cols[0][0], cols[-1][1]
+    if a > x_min:
+        x0, x1, l, u = cols[0]
+        t_left = (a, _reach_right(cols, min(x1, a), [l, u]), l, u)
+    else:
+        lo, hi = _column_at(cols, a)
+        t_left = (a, a, lo, hi)
+    if b < x_max:
+        x0, x1, l, u = cols[-1]
+        t_right = (_reach_left(cols, max(x0, b), [l, u]), b, l, u)
+    else:
+        lo, hi = _column_at(cols, b)
+        t_right = (b, b, lo, hi)
+    return t_left, t_right
+
+
+def _clamp(v, lo, hi):
+    return lo if v < lo else hi if v > hi else v
+
+
+def _box_points(p, q, box):
+    """The points of segment pq inside the closed box, as (parameter, point) for the two ends
+    of the intersection (parameter in [0, 1] along p -> q), or [] if it misses."""
+    x0, x1, y0, y1 = box
+    lo, hi = Fraction(0), Fraction(1)
+    for c in (0, 1):
+        d = q[c] - p[c]
+        bmin, bmax = (x0, x1) if c == 0 else (y0, y1)
+        if d == 0:
+            if not bmin <= p[c] <= bmax:
+                return []
+            continue
+        t1, t2 = (bmin - p[c]) / d, (bmax - p[c]) / d
+        if t1 > t2:
+            t1, t2 = t2, t1
+        lo, hi = max(lo, t1), min(hi, t2)
+    if lo > hi:
+        return []
+
+    def at(t):
+        return (p[0] + (q[0] - p[0]) * t, p[1] + (q[1] - p[1]) * t)
+
+    return [(lo, at(lo)), (hi, at(hi))]
+
+
+def witnesses(route, box):
+    """Candidate witnesses in the box: (time, point) with time = (segment index, parameter),
+    the ends of the box's intersection with every segment (a point route: its point)."""
+    if len(route) == 1:
+        x0, x1, y0, y1 = box
+        p = route[0]
+        return [((0, Fraction(0)), p)] if x0 <= p[0] <= x1 and y0 <= p[1] <= y1 else []
+    out = []
+    for i, (p, q) in enumerate(zip(route, route[1:])):
+        out.extend(((i, t), w) for t, w in _box_points(p, q, box))
+    return out
+
+
+def _window(route, t_start, t_end):
+    """The points of the route from time t_start to time t_end (t_start <= t_end)."""
+    (i, s), (j, e) = t_start, t_end
+
+    def at(k, t):
+        p, q = route[k], route[k + 1]
+        return (p[0] + (q[0] - p[0]) * t, p[1] + (q[1] - p[1]) * t)
+
+    if len(route) == 1:
+        return [route[0]]
+    return [at(i, s)] + route[i + 1:j + 1] + [at(j, e)]
+
+
+def eager_follower(cols, path):
+    """The eager follower of a polyline (docs/optimal.md): its column is the largest x the path
+    has reached so far; it rides the path's rightward moves at that record and otherwise copies
+    the path's height clamped to P's section at its column."""
+    phi = path[0][0]
+    out = [path[0]]
+    for p, q in zip(path, path[1:]):
+        if p[1] == q[1]:  # horizontal piece: ride it past the record
+            if q[0] > phi:
+                assert p[0] <= phi  # the path is continuous, so it passes the record column
+                assert out[-1] == (phi, p[1]), (out[-1], phi, p)
+                out.append((q[0], p[1]))
+                phi = q[0]
+        else:  # vertical piece at column p.x <= phi: copy it clamped to the section at phi
+            lo, hi = _column_at(cols, phi)
+            out.append((phi, _clamp(q[1], lo, hi)))
+    return simplify(out)
+
+
+def _build(cols, route, w_left, w_right, a, b, left_ray=True):
+    """S for one pair of witnesses; ``left_ray=False`` omits the left ray (a broken variant
+    the tests use to show that their coverage checks can fail)."""
+    (t_l, p_l), (t_r, p_r) = w_left, w_right
+    follower = eager_follower(cols, simplify(_window(route, t_l, t_r)))
+    end = follower[-1]
+    assert end[1] == p_r[1] and p_r[0] <= end[0] <= b, (end, p_r)
+    head = [(a, p_l[1])] if left_ray else []
+    return simplify(head + follower + [(b, p_r[1])])
+
+
+def staircase_from_route(ring, route):
+    """All staircases of the proof for a covering "rect" route (Fraction points), one per
+    choice of witnesses w_L, w_R (taken in time order, in the direction that makes it so):
+    a list of point lists.  The theorem: the one with the fewest bends covers and beats R."""
+    cols = columns(ring)
+    route = simplify(route)
+    a = min(p[0] for p in route)
+    b = max(p[0] for p in route)
+    box_l, box_r = targets(cols, a, b)
+    results = []
+    for r in (route, route[::-1]):
+        lefts, rights = witnesses(r, box_l), witnesses(r, box_r)
+        for wl in lefts:
+            for wr in rights:
+                if wl[0] <= wr[0]:
+                    results.append(_build(cols, r, wl, wr, a, b))
+    return results
+
+
+# ------------------------------------------------------------------ the reduced problem
+
+
+def funnel_ends(cols):
+    """(A, B) of docs/optimal.md, Corollary 1: A is the largest x such that the columns left of
+    it nest (I_0 in I_1 in ... ), B the smallest x such that the columns right of it nest
+    towards the right end.  A route's left end a can watch everything left of it iff a <= A."""
+    m = 0
+    while m + 1 < len(cols) and cols[m + 1][2] <= cols[m][2] and cols[m][3] <= cols[m + 1][3]:
+        m += 1
+    k = len(cols) - 1
+    r = k
+    while r - 1 >= 0 and cols[r - 1][2] <= cols[r][2] and cols[r][3] <= cols[r - 1][3]:
+        r -= 1
+    return cols[m][1], cols[r][0]
+
+
+def optimal_rect_float(ring):
+    """(bends, length, route) of an optimal covering route under "rect", float variant, by
+    Corollary 1: an optimal x-monotone staircase from {A} x I_first to {B} x I_last, found by a
+    Dijkstra on (bends, length) over the polygon's coordinate grid."""
+    import heapq
+
+    cols = columns(ring)
+    first, last = cols[0][2:], cols[-1][2:]
+    A, B = funnel_ends(cols)
+    if A >= B:  # one vertical segment (or a point) at x = B reaches both bands
+        lo = max(first[0], last[0])
+        hi = min(first[1], last[1])
+        if lo <= hi:
+            return 0, Fraction(0), [(B, lo)]
+        y0, y1 = (first[1], last[0]) if first[1] < last[0] else (first[0], last[1])
+        return 0, abs(y1 - y0), [(B, y0), (B, y1)]
+    xs = sorted({c[0] for c in cols} | {cols[-1][1]})
+    xs = [x for x in xs if A <= x <= B]
+    ys = sorted({v for c in cols for v in c[2:]})
+    col_of = {}
+    for i in range(len(xs) - 1):
+        col_of[i] = next(c for c in cols if c[0] <= xs[i] and xs[i + 1] <= c[1])
+    sections = [_column_at(cols, x) for x in xs]
+    # state: (i, j, d) with d in {0: none yet, 1: horizontal, 2: up, 3: down}
+    heap, best, parent = [], {}, {}
+    for j, y in enumerate(ys):
+        if first[0] <= y <= first[1]:
+            heapq.heappush(heap, (0, Fraction(0), 0, j, 0))
+            best[(0, j, 0)] = (0, Fraction(0))
+            parent[(0, j, 0)] = None
+    goal = None
+    while heap:
+        nb, nl, i, j, d = heapq.heappop(heap)
+        if best.get((i, j, d)) != (nb, nl):
+            continue
+        if i == len(xs) - 1 and last[0] <= ys[j] <= last[1]:
+            goal = (i, j, d)
+            break
+        moves = []
+        if i + 1 < len(xs):
+            c = col_of[i]
+            if c[2] <= ys[j] <= c[3]:
+                moves.append((i + 1, j, 1, xs[i + 1] - xs[i]))
+        lo, hi = sections[i]
+        if j + 1 < len(ys) and ys[j + 1] <= hi and ys[j] >= lo:
+            moves.append((i, j + 1, 2, ys[j + 1] - ys[j]))
+        if j >= 1 and ys[j - 1] >= lo and ys[j] <= hi:
+            moves.append((i, j - 1, 3, ys[j] - ys[j - 1]))
+        for i2, j2, d2, step in moves:
+            cost = (nb + (d not in (0, d2)), nl + step)
+            key = (i2, j2, d2)
+            if key not in best or cost < best[key]:
+                best[key] = cost
+                parent[key] = (i, j, d)
+                heapq.heappush(heap, (cost[0], cost[1], i2, j2, d2))
+    assert goal is not None
+    pts, key = [], goal
+    while key is not None:
+        pts.append((xs[key[0]], ys[key[1]]))
+        key = parent[key]
+    b, length = best[goal]
+    return b, length, simplify(pts[::-1])

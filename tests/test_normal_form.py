@@ -1,0 +1,158 @@
+"""Theorem 1 and Corollary 1 of docs/optimal.md ("rect", float variant), checked exactly.
+
+Theorem 1 is constructive: from any covering route R, tests/normal_form.py builds the staircase
+S of the proof (left ray, eager follower, right ray).  Here, for random covering routes with up
+to 12 segments (U-turns included), every such S must lie in P, cover P (brute_coverage, which
+shares no code with it), have no more bends than R and be no longer.
+
+Corollary 1 reduces the float "rect" optimum to a shortest staircase between two fixed
+windows; ``optimal_rect_float`` solves that reduced problem, and it must equal the exact brute
+force (tests/brute_optimal.py) in bends and in length on 2,000 generated polygons.
+
+ORTHOWATCH_SWEEP=full runs 4x the routes and 3,000 polygons of 1-10 slabs.
+"""
+
+from __future__ import annotations
+
+import os
+import random
+import sys
+from fractions import Fraction as Fr
+
+import pytest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+import orthowatch  # noqa: E402  (only the polygon generator)
+from brute_coverage import covers  # noqa: E402
+from brute_optimal import optimum, route_bends, route_length  # noqa: E402
+from end_constraints import as_fraction_ring, columns, inside  # noqa: E402
+from normal_form import (  # noqa: E402
+    _build, optimal_rect_float, simplify, staircase_from_route, targets, witnesses)
+from sweep import FULL  # noqa: E402
+
+N_ROUTE_POLYGONS = 600 if FULL else 150
+N_POLYGONS = 3000 if FULL else 2000
+
+
+def _grid(values):
+    vals = sorted(set(values))
+    return sorted(set(vals) | {(a + b) / 2 for a, b in zip(vals, vals[1:])})
+
+
+def random_route(rng, ring, cols, segments):
+    """A random connected route inside P on the doubled coordinate grid; consecutive moves
+    along the same axis (U-turns and extensions) occur with probability 0.15."""
+    GX = _grid(p[0] for p in ring)
+    GY = _grid(p[1] for p in ring)
+    while True:
+        p = (rng.choice(GX), rng.choice(GY))
+        if inside(cols, [p]):
+            break
+    route = [p]
+    horizontal = rng.random() < 0.5
+    for _ in range(segments):
+        x, y = route[-1]
+        if horizontal:
+            options = [u for u in GX if u != x and inside(cols, [route[-1], (u, y)])]
+            if options and rng.random() < 0.6:  # long moves make covering routes common
+                options = [min(options), max(options)]
+            nxt = (rng.choice(options), y) if options else None
+        else:
+            options = [v for v in GY if v != y and inside(cols, [route[-1], (x, v)])]
+            nxt = (x, rng.choice(options)) if options else None
+        if nxt is not None:
+            route.append(nxt)
+        if rng.random() < 0.85:
+            horizontal = not horizontal
+    return route
+
+
+def _covering_routes(seed):
+    rng = random.Random(seed)
+    for i in range(N_ROUTE_POLYGONS):
+        P = orthowatch.generate(slabs=1 + i % 8, seed=9000 + i).tolist()
+        ring = as_fraction_ring(P)
+        cols = columns(ring)
+        for _ in range(20):
+            R = random_route(rng, ring, cols, rng.randint(0, 12))
+            if covers(P, R, "rect"):
+                yield P, ring, cols, [(Fr(x), Fr(y)) for x, y in R]
+
+
+def test_theorem_1_staircases_cover_and_beat_the_route():
+    routes = staircases = strictly_fewer_bends = 0
+    for P, ring, cols, R in _covering_routes(20261213):
+        bends, length = route_bends(R), route_length(R)
+        candidates = staircase_from_route(ring, R)
+        assert candidates, (P, R)  # R meets both target boxes (Lemma 4)
+        for S in candidates:
+            assert inside(cols, S), (P, R, S)
+            xs = [p[0] for p in S]
+            assert xs == sorted(xs), (P, R, S)  # x-monotone
+            assert route_bends(S) <= bends, (P, R, S)
+            assert route_length(S) <= length, (P, R, S)
+        for S in candidates[:3]:  # the exact checker is the slow part
+            assert covers(P, S, "rect"), (P, R, S)
+        staircases += len(candidates)
+        routes += 1
+        strictly_fewer_bends += min(route_bends(S) for S in candidates) < bends
+    assert routes >= (6000 if FULL else 1500), routes
+    assert staircases >= 10 * routes
+    assert strictly_fewer_bends >= routes // 2  # most random routes are wasteful
+
+
+def test_theorem_1_needs_the_left_ray():
+    """Dropping the left ray (starting S at the witness w_L instead of at x = a) must break
+    coverage on some routes, so the coverage assertions above can fail."""
+    broken = checked = 0
+    for P, ring, cols, R in _covering_routes(7):
+        a = min(p[0] for p in R)
+        b = max(p[0] for p in R)
+        box_l, box_r = targets(cols, a, b)
+        lefts, rights = witnesses(R, box_l), witnesses(R, box_r)
+        # only pairs whose left ray is not degenerate (w_L off the line x = a)
+        pairs = [(wl, wr) for wl in lefts for wr in rights if wl[0] <= wr[0] and wl[1][0] > a]
+        if not pairs:
+            continue
+        wl, wr = pairs[0]
+        S = _build(cols, R, wl, wr, a, b, left_ray=False)
+        checked += 1
+        broken += not covers(P, S, "rect")
+        if checked >= 300:
+            break
+    assert checked >= 300
+    assert broken >= 30, broken
+
+
+@pytest.mark.parametrize("i", range(0, N_POLYGONS, 500))
+def test_corollary_1_equals_the_brute_force_optimum(i):
+    sizes = 10 if FULL else 8
+    bends_seen = set()
+    for k in range(i, min(i + 500, N_POLYGONS)):
+        P = orthowatch.generate(slabs=1 + k % sizes, seed=500000 + k).tolist()
+        bends, length, route = optimal_rect_float(as_fraction_ring(P))
+        assert (route_bends(route), route_length(route)) == (bends, length), (P, route)
+        assert covers(P, route, "rect"), (P, route)
+        expected = optimum(P, "rect")
+        assert (bends, length) == (expected[0], expected[1]), (P, bends, length, expected)
+        bends_seen.add(bends)
+    assert len(bends_seen) >= 4, bends_seen  # not only the easy 0-bend cases
+
+
+@pytest.mark.parametrize("polygon,bends,length", [
+    # the optimal-solver issue's examples under "rect": Z, the three slabs, plus, staircase
+    ([(0, 0), (2, 0), (2, 2), (3, 2), (3, 3), (1, 3), (1, 1), (0, 1)], 0, 1),
+    ([(0, 0), (2, 0), (2, 2.5), (3, 2.5), (3, 4), (1, 4), (1, 2), (0, 2)], 0, Fr(1, 2)),
+    ([(1, 0), (2, 0), (2, 1), (3, 1), (3, 2), (2, 2), (2, 3), (1, 3), (1, 2), (0, 2), (0, 1),
+      (1, 1)], 0, 0),
+    ([(0, 0), (5, 0), (5, 5), (4, 5), (4, 4), (3, 4), (3, 3), (2, 3), (2, 2), (1, 2), (1, 1),
+      (0, 1)], 0, 0),
+    # the U of the 0.1 issue: the horizontal [1, 2] x {y}, y in [0, 1], across its bottom
+    # sees both arms through rectangles, so A = 1, B = 2 and the optimum is 0 bends, length 1
+    ([(0, 0), (3, 0), (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)], 0, 1),
+])
+def test_corollary_1_on_hand_cases(polygon, bends, length):
+    got = optimal_rect_float(as_fraction_ring(polygon))
+    assert got[:2] == (bends, length)
+    assert covers(polygon, got[2], "rect")

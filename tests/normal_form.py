@@ -249,3 +249,74 @@ def optimal_rect_float(ring):
         key = parent[key]
     b, length = best[goal]
     return b, length, simplify(pts[::-1])
+
+
+def optimal_rect_fixed_unimodal(ring, start):
+    """(bends, length) of the best route from ``start`` that goes one way, then at most once the
+    other way, and reaches the universal end points of Lemma 4: a point (a, h) with h in
+    I_first at its leftmost column a <= A, and (b, h') with h' in I_last at its rightmost
+    column b >= B.
+
+    This is the fixed-variant analogue of Corollary 1, and it is *false*: the start can force a
+    left end a where no cheap universal point exists, and the optimum then watches the left
+    columns through their rectangles further right (docs/optimal.md, "The fixed variant";
+    test_normal_form.py keeps the counterexample against the brute force)."""
+    import heapq
+
+    cols = columns(ring)
+    first, last = cols[0][2:], cols[-1][2:]
+    A, B = funnel_ends(cols)
+    s = (Fraction(start[0]), Fraction(start[1]))
+    xs = sorted({c[0] for c in cols} | {cols[-1][1], s[0]})
+    ys = sorted({v for c in cols for v in c[2:]} | {s[1]})
+    sections = [_column_at(cols, x) for x in xs]
+
+    def horizontal_ok(i, i2, y):
+        lo_x, hi_x = min(xs[i], xs[i2]), max(xs[i], xs[i2])
+        c = next(c for c in cols if c[0] <= lo_x and hi_x <= c[1])
+        return c[2] <= y <= c[3]
+
+    best_total = None
+    for first_dir in (-1, 1):  # the direction of the first horizontal phase
+        # state: (i, j, d, phase, flag_first_end); d: 0 none, 1 left, 2 right, 3 up, 4 down
+        i0, j0 = xs.index(s[0]), ys.index(s[1])
+
+        def end_flag(phase, i, j):
+            x, y = xs[i], ys[j]
+            if (phase == 0) == (first_dir == -1):  # at the left end
+                return x <= A and first[0] <= y <= first[1]
+            return x >= B and last[0] <= y <= last[1]
+
+        start_state = (i0, j0, 0, 0, end_flag(0, i0, j0))
+        best = {start_state: (0, Fraction(0))}
+        heap = [(0, Fraction(0), start_state)]
+        while heap:
+            nb, nl, st = heapq.heappop(heap)
+            if best.get(st) != (nb, nl):
+                continue
+            i, j, d, phase, flag = st
+            if phase == 1 and flag:
+                if best_total is None or (nb, nl) < best_total:
+                    best_total = (nb, nl)
+                break
+            succ = []
+            if phase == 0 and flag:  # turn: the first end is reached
+                succ.append(((i, j, d, 1, end_flag(1, i, j)), 0, Fraction(0)))
+            dir_h = first_dir if phase == 0 else -first_dir
+            i2 = i + dir_h
+            if 0 <= i2 < len(xs) and horizontal_ok(i, i2, ys[j]):
+                nd = 1 if dir_h == -1 else 2
+                succ.append(((i2, j, nd, phase, end_flag(phase, i2, j)),
+                             int(d not in (0, nd)), abs(xs[i2] - xs[i])))
+            lo, hi = sections[i]
+            for j2, nd in ((j + 1, 3), (j - 1, 4)):
+                if 0 <= j2 < len(ys) and lo <= ys[j2] <= hi and lo <= ys[j] <= hi:
+                    # a vertical move keeps a reached end (same column)
+                    succ.append(((i, j2, nd, phase, flag or end_flag(phase, i, j2)),
+                                 int(d not in (0, nd)), abs(ys[j2] - ys[j])))
+            for st2, db, dl in succ:
+                cost = (nb + db, nl + dl)
+                if st2 not in best or cost < best[st2]:
+                    best[st2] = cost
+                    heapq.heappush(heap, (cost[0], cost[1], st2))
+    return best_total

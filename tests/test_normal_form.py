@@ -28,7 +28,8 @@ from brute_coverage import covers  # noqa: E402
 from brute_optimal import optimum, route_bends, route_length  # noqa: E402
 from end_constraints import as_fraction_ring, columns, inside  # noqa: E402
 from normal_form import (  # noqa: E402
-    _build, optimal_rect_float, simplify, staircase_from_route, targets, witnesses)
+    _build, optimal_rect_fixed_unimodal, optimal_rect_float, staircase_from_route, targets,
+    witnesses)
 from sweep import FULL  # noqa: E402
 
 N_ROUTE_POLYGONS = 600 if FULL else 150
@@ -156,3 +157,16 @@ def test_corollary_1_on_hand_cases(polygon, bends, length):
     got = optimal_rect_float(as_fraction_ring(polygon))
     assert got[:2] == (bends, length)
     assert covers(polygon, got[2], "rect")
+
+
+def test_universal_ends_do_not_suffice_in_the_fixed_variant():
+    """The counterexample of docs/optimal.md: from s = (4, 1/2) the optimum (1 bend) reaches the
+    leftmost column's band only at x = 5; forcing the universal point at the left end costs a
+    bend more."""
+    P = [(3, 1), (4, 1), (4, 0), (5, 0), (5, 1), (6, 1), (6, 3), (7, 3), (7, 4), (5, 4), (5, 2),
+         (3, 2)]
+    s = (4, Fr(1, 2))
+    exact = optimum(P, "rect", start=s)
+    universal = optimal_rect_fixed_unimodal(as_fraction_ring(P), s)
+    assert exact[:2] == (1, Fr(7, 2)), exact
+    assert universal[0] == exact[0] + 1, universal

@@ -11,7 +11,7 @@ from . import _core
 from ._errors import InvalidArgumentError, InvalidPolygonError, InvalidStartError
 
 VISIBILITY_MODELS = ("rect", "axis")
-ALGORITHMS = ("paper", "heuristic")
+ALGORITHMS = ("paper", "heuristic", "optimal")
 ORIENTATIONS = ("auto", "x", "y")
 
 # Largest magnitude below which every integer is a double; beyond it a coordinate would change.
@@ -174,9 +174,12 @@ def solve(
     The polygon must be x-monotone or a path polygon (the dual graph of its vertical
     decomposition is a path); docs/paper-algorithm.md gives the method for both.
 
-    ``visibility`` is ``"rect"`` (r-visibility) or ``"axis"``; ``algorithm`` is ``"paper"`` or
+    ``visibility`` is ``"rect"`` (r-visibility) or ``"axis"``; ``algorithm`` is ``"paper"``,
     ``"heuristic"`` (the paper's route simplified while an exact coverage test allows; best
-    effort, not optimal, at most 2000 vertices: docs/heuristic.md);
+    effort, not optimal, at most 2000 vertices: docs/heuristic.md) or ``"optimal"`` (fewest bends,
+    then least length, over all routes; proved and implemented so far for ``visibility="rect"``
+    without ``start``, for x- or y-monotone polygons of at most 10,000 vertices: docs/optimal.md;
+    other cases raise InvalidArgumentError);
     ``start`` (fixed variant) is a point on the boundary of P where the route must begin.
     ``orientation``: ``"x"`` solves the polygon as given (x-monotone, else a path polygon of its
     vertical decomposition); ``"y"`` with x and y swapped (y-monotone, else a path polygon of its

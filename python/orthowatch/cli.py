@@ -1,6 +1,6 @@
 """The ``orthowatch`` command line.
 
-    orthowatch solve FILE [--visibility rect|axis] [--algorithm paper|heuristic] [--start X Y]
+    orthowatch solve FILE [--visibility rect|axis] [--algorithm paper|heuristic|optimal] [--start X Y]
                      [--orientation auto|x|y] [--json]
     orthowatch verify POLYGON_FILE ROUTE_FILE [--visibility rect|axis] [--json]
 

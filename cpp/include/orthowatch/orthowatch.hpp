@@ -17,6 +17,7 @@
 
 #include "errors.hpp"
 #include "heuristic.hpp"
+#include "optimal.hpp"
 #include "paper.hpp"
 #include "path.hpp"
 #include "polygon.hpp"
@@ -33,18 +34,20 @@ inline constexpr const char* version = "0.1.0";
 
 // paper: the seed paper's method (docs/paper-algorithm.md). heuristic: the paper's route,
 // simplified while an exact coverage test allows (heuristic.hpp, docs/heuristic.md); best effort,
-// not optimal.
-enum class algorithm { paper, heuristic };
+// not optimal. optimal: fewest bends, then least length, over all routes (optimal.hpp,
+// docs/optimal.md); so far proved and implemented for "rect" without a start point only.
+enum class algorithm { paper, heuristic, optimal };
 
 inline const char* algorithm_name(algorithm a) {
-  return a == algorithm::paper ? "paper" : "heuristic";
+  return a == algorithm::paper ? "paper" : a == algorithm::heuristic ? "heuristic" : "optimal";
 }
 
 inline algorithm parse_algorithm(const std::string& name) {
   if (name == "paper") return algorithm::paper;
   if (name == "heuristic") return algorithm::heuristic;
+  if (name == "optimal") return algorithm::optimal;
   throw invalid_argument_error("unknown algorithm '" + name +
-                               "' (expected 'paper' or 'heuristic')");
+                               "' (expected 'paper', 'heuristic' or 'optimal')");
 }
 
 // Which frame a polygon is solved in. `x`: as given (x-monotone, else a path polygon of the
@@ -178,10 +181,58 @@ inline solution paper_solution(const double* xy, std::size_t n, const solve_opti
   return {std::move(in_x->path), orientation::x};
 }
 
+inline void check_optimal_applies(std::size_t n, const solve_options& options) {
+  const std::string why = " so far (docs/optimal.md); use algorithm 'heuristic' or 'paper'";
+  if (options.model != visibility::rect)
+    throw invalid_argument_error("algorithm 'optimal' is proved and implemented for visibility "
+                                 "'rect' only" + why);
+  if (options.start)
+    throw invalid_argument_error("algorithm 'optimal' is proved and implemented without a "
+                                 "start point only" + why);
+  if (n > optimal_vertex_limit)
+    throw invalid_argument_error("algorithm 'optimal' is limited to " +
+                                 std::to_string(optimal_vertex_limit) + " vertices (got " +
+                                 std::to_string(n) + "); its programme is quadratic");
+}
+
+inline route optimal_in_y_frame(const double* xy, std::size_t n) {
+  std::vector<double> yx(2 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    yx[2 * i] = xy[2 * i + 1];
+    yx[2 * i + 1] = xy[2 * i];
+  }
+  const ring r = ring::from_xy(yx.data(), n);
+  try {
+    return swapped(optimal_route_rect(decompose_x_monotone(r)));
+  } catch (const not_monotone_error& e) {
+    throw not_monotone_error(e.vertex(), "polygon is not y-monotone (orientation 'y'; vertex " +
+                                             std::to_string(e.vertex()) + ")");
+  }
+}
+
+// Theorem 1 is about every route in P, so one monotone frame is enough: x when the polygon is
+// x-monotone, else y when it is y-monotone. Path polygons are not covered by the theory yet.
+inline solution optimal_solution(const double* xy, std::size_t n, const solve_options& options) {
+  check_optimal_applies(n, options);
+  if (options.frame == orientation::y) return {optimal_in_y_frame(xy, n), orientation::y};
+  const ring r = ring::from_xy(xy, n);
+  try {
+    return {optimal_route_rect(decompose_x_monotone(r)), orientation::x};
+  } catch (const not_monotone_error& e) {
+    if (options.frame == orientation::x) throw;
+    if (!is_y_monotone(r))
+      throw not_monotone_error(e.vertex(), std::string(e.what()) +
+                                               "; nor is it y-monotone, and algorithm 'optimal' "
+                                               "needs a polygon monotone in x or in y");
+  }
+  return {optimal_in_y_frame(xy, n), orientation::y};
+}
+
 }  // namespace detail
 
 // Solves for `n` vertices given as interleaved x, y doubles. The memory is only read.
 inline solution solve_detailed(const double* xy, std::size_t n, const solve_options& options = {}) {
+  if (options.method == algorithm::optimal) return detail::optimal_solution(xy, n, options);
   solution found = detail::paper_solution(xy, n, options);
   if (options.method == algorithm::heuristic)
     found.path = simplified_route(ring::from_xy(xy, n), std::move(found.path), options.model,

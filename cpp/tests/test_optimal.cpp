@@ -1,0 +1,107 @@
+// algorithm::optimal (orthowatch/optimal.hpp): the examples, worked out by hand with
+// docs/optimal.md, Corollary 1; coverage checked with covers.hpp; the unsupported cases.
+#include <doctest/doctest.h>
+
+#include <orthowatch/covers.hpp>
+
+#include "helpers.hpp"
+
+using orthowatch::point;
+using orthowatch::visibility;
+
+namespace {
+
+orthowatch::solution optimal(const std::vector<double>& xy,
+                             orthowatch::orientation frame = orthowatch::orientation::automatic) {
+  orthowatch::solve_options o;
+  o.method = orthowatch::algorithm::optimal;
+  o.frame = frame;
+  return orthowatch::solve_detailed(xy.data(), xy.size() / 2, o);
+}
+
+bool covers(const std::vector<double>& xy, const orthowatch::route& r) {
+  const auto ring = orthowatch::ring::from_xy(xy.data(), xy.size() / 2);
+  return orthowatch::covers(ring, r.points, visibility::rect);
+}
+
+}  // namespace
+
+TEST_CASE("Z: A = 2 >= B = 1, so one vertical segment from I_first = [0, 1] to I_last = [2, 3]") {
+  const auto z = test::flat({{0, 0}, {2, 0}, {2, 2}, {3, 2}, {3, 3}, {1, 3}, {1, 1}, {0, 1}});
+  const auto s = optimal(z);
+  CHECK(s.path.bends() == 0);
+  CHECK(s.path.length() == 1.0);  // the gap between the two intervals
+  CHECK(s.frame == orthowatch::orientation::x);
+  CHECK(covers(z, s.path));
+}
+
+TEST_CASE("three slabs [0,1]x[0,2], [1,2]x[0,4], [2,3]x[2.5,4]: a vertical of length 1/2") {
+  const auto p = test::flat({{0, 0}, {2, 0}, {2, 2.5}, {3, 2.5}, {3, 4}, {1, 4}, {1, 2}, {0, 2}});
+  const auto s = optimal(p);
+  CHECK(s.path.bends() == 0);
+  CHECK(s.path.length() == 0.5);
+  CHECK(covers(p, s.path));
+}
+
+TEST_CASE("plus and staircase: the end intervals overlap where A >= B, so one point") {
+  const auto plus = test::flat({{1, 0}, {2, 0}, {2, 1}, {3, 1}, {3, 2}, {2, 2}, {2, 3}, {1, 3},
+                                {1, 2}, {0, 2}, {0, 1}, {1, 1}});
+  const auto stairs = test::flat({{0, 0}, {5, 0}, {5, 5}, {4, 5}, {4, 4}, {3, 4}, {3, 3},
+                                  {2, 3}, {2, 2}, {1, 2}, {1, 1}, {0, 1}});
+  for (const auto* p : {&plus, &stairs}) {
+    const auto s = optimal(*p);
+    CHECK(s.path.points.size() == 1);
+    CHECK(covers(*p, s.path));
+  }
+}
+
+TEST_CASE("U: A = 1 < B = 2, one horizontal across the bottom") {
+  const auto u = test::flat({{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}});
+  const auto s = optimal(u);
+  CHECK(s.path.bends() == 0);
+  CHECK(s.path.length() == 1.0);
+  CHECK(covers(u, s.path));
+  CHECK(s.path.bends() <= test::solve(u, visibility::rect).bends());
+}
+
+TEST_CASE("a long corridor between two funnels needs bends: the programme picks the fewest") {
+  // Columns: [0,1]x[0,1], [1,2]x[0,3], [2,3]x[2,3], [3,4]x[2,5], [4,5]x[4,5]. A = 2, B = 3 and
+  // the strip [2, 3] has interval [2, 3]: one horizontal at y in [2, 3] from (2, y) to (3, y),
+  // with verticals at x = 2 down to I_first = [0, 1] and at x = 3 up to I_last = [4, 5]: 2 bends,
+  // length 1 (horizontal) + (y - 1) + (4 - y) = 4 for every such y. One bend cannot do: the
+  // leftmost column's band [0, 1] reaches only to x = 2, where such a route is at y >= 2.
+  const auto p = test::flat({{0, 0}, {2, 0}, {2, 2}, {4, 2}, {4, 4}, {5, 4}, {5, 5}, {3, 5},
+                             {3, 3}, {1, 3}, {1, 1}, {0, 1}});
+  const auto s = optimal(p);
+  CHECK(s.path.bends() == 2);
+  CHECK(s.path.length() == 4.0);
+  CHECK(covers(p, s.path));
+  CHECK(s.path.bends() <= test::solve(p, visibility::rect).bends());
+}
+
+TEST_CASE("a y-monotone polygon that is not x-monotone is solved in the y frame") {
+  // The U with x and y swapped: C-shaped, open to the right.
+  const auto c = test::flat({{0, 0}, {0, 3}, {3, 3}, {3, 2}, {1, 2}, {1, 1}, {3, 1}, {3, 0}});
+  const auto s = optimal(c);
+  CHECK(s.frame == orthowatch::orientation::y);
+  CHECK(s.path.bends() == 0);
+  CHECK(s.path.length() == 1.0);
+  CHECK(covers(c, s.path));
+  CHECK_THROWS_AS(optimal(c, orthowatch::orientation::x), orthowatch::not_monotone_error);
+}
+
+TEST_CASE("unsupported cases raise invalid_argument_error, other polygons not_monotone_error") {
+  const auto z = test::flat({{0, 0}, {2, 0}, {2, 2}, {3, 2}, {3, 3}, {1, 3}, {1, 1}, {0, 1}});
+  orthowatch::solve_options o;
+  o.method = orthowatch::algorithm::optimal;
+  o.model = visibility::axis;
+  CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, o), orthowatch::invalid_argument_error);
+  o.model = visibility::rect;
+  o.start = point{0, 0};
+  CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, o), orthowatch::invalid_argument_error);
+  // A spiral is neither x- nor y-monotone.
+  const auto spiral = test::flat({{0, 0}, {5, 0}, {5, 5}, {1, 5}, {1, 2}, {3, 2}, {3, 3},
+                                  {2, 3}, {2, 4}, {4, 4}, {4, 1}, {0, 1}});
+  CHECK_THROWS_AS(optimal(spiral), orthowatch::not_monotone_error);
+  CHECK(orthowatch::parse_algorithm("optimal") == orthowatch::algorithm::optimal);
+}

@@ -1,0 +1,142 @@
+"""algorithm="optimal" ("rect", float variant; docs/optimal.md, Theorem 1 and Corollary 1).
+
+- Against the exact brute force (tests/brute_optimal.py, which searches every route): equal
+  bends and exactly equal length on 2,000 generated polygons of 1-8 slabs (3,000 of 1-10 slabs in
+  the full sweep).
+- Against the pure-Python reference of the reduced problem (tests/normal_form.py, a Dijkstra on
+  Fractions, written independently of optimal.hpp's programme) on larger polygons, in both
+  frames.
+- Never worse than the paper's or the heuristic's route.
+Every route obtained from ``orthowatch.solve`` is also checked by the exact CGAL verifier (the
+autouse fixture in conftest.py).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from fractions import Fraction
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+import orthowatch  # noqa: E402
+from brute_coverage import covers  # noqa: E402
+from brute_optimal import optimum  # noqa: E402
+from end_constraints import as_fraction_ring  # noqa: E402
+from normal_form import optimal_rect_float  # noqa: E402
+from sweep import FULL  # noqa: E402
+
+N_POLYGONS = 3000 if FULL else 2000
+
+
+def exact_length(points) -> Fraction:
+    pts = [(Fraction(float(x)), Fraction(float(y))) for x, y in points]
+    return sum((abs(a[0] - b[0]) + abs(a[1] - b[1]) for a, b in zip(pts, pts[1:])), Fraction(0))
+
+
+def better_or_equal(a, b) -> bool:
+    """Is route a at least as good as route b: fewer bends, or as many and no longer?"""
+    return (a.bends, exact_length(a.points)) <= (b.bends, exact_length(b.points))
+
+
+@pytest.mark.parametrize("block", range(0, N_POLYGONS, 500))
+def test_optimal_equals_the_brute_force(block):
+    slabs = 10 if FULL else 8
+    bends_seen = {}
+    for i in range(block, min(block + 500, N_POLYGONS)):
+        P = orthowatch.generate(slabs=1 + i % slabs, seed=810000 + i).tolist()
+        route = orthowatch.solve(P, algorithm="optimal")
+        expected = optimum(P, "rect")
+        assert route.bends == expected[0], (P, route.points, expected)
+        assert exact_length(route.points) == expected[1], (P, route.points, expected)
+        assert covers(P, route.points.tolist(), "rect"), (P, route.points)
+        bends_seen[route.bends] = bends_seen.get(route.bends, 0) + 1
+    assert len(bends_seen) >= 4, bends_seen  # not only the easy 0-bend polygons
+
+
+@pytest.mark.parametrize("n", [40, 120, 400])
+def test_optimal_equals_the_reference_on_larger_polygons(n):
+    for seed in range(6):
+        P = orthowatch.generate(n, seed=seed)
+        route = orthowatch.solve(P, algorithm="optimal")
+        bends, length, _ = optimal_rect_float(as_fraction_ring(P.tolist()))
+        assert (route.bends, exact_length(route.points)) == (bends, length), (n, seed)
+
+
+def test_optimal_in_the_y_frame_equals_the_reference():
+    """Combs and snakes are y-monotone but not x-monotone: solved with x and y swapped."""
+    for kind in ("comb", "snake"):
+        for n in (24, 60, 152):
+            P = orthowatch.generate(n, kind=kind, seed=n)
+            route = orthowatch.solve(P, algorithm="optimal")
+            assert route.orientation == "y"
+            bends, length, _ = optimal_rect_float(as_fraction_ring(P[:, ::-1].tolist()))
+            assert (route.bends, exact_length(route.points)) == (bends, length), (kind, n)
+
+
+def test_optimal_is_never_worse_than_paper_or_heuristic():
+    strictly = 0
+    for seed in range(40):
+        P = orthowatch.generate(20 + 10 * (seed % 8), seed=seed)
+        best = orthowatch.solve(P, algorithm="optimal")
+        for algorithm in ("paper", "heuristic"):
+            other = orthowatch.solve(P, algorithm=algorithm)
+            assert better_or_equal(best, other), (seed, algorithm)
+            strictly += not better_or_equal(other, best)
+    assert strictly >= 10, strictly  # the paper is often beaten
+
+
+def test_optimal_handles_all_distinct_heights():
+    """Many distinct y-values (the programme's worst case) and non-integer coordinates."""
+    rng = np.random.default_rng(3)
+    k = 300
+    lo = rng.uniform(0, 1e3, k)
+    hi = lo + rng.uniform(1, 1e3, k)
+    for i in range(1, k):  # neighbouring columns must overlap
+        hi[i] = max(hi[i], lo[i - 1] + 1)
+        lo[i] = min(lo[i], hi[i - 1] - 1)
+    xs = np.arange(k + 1, dtype=np.float64) * 0.1
+    bottom = [(xs[i + d], lo[i]) for i in range(k) for d in (0, 1)]
+    top = [(xs[i + d], hi[i]) for i in range(k) for d in (0, 1)]
+    P = np.array(bottom + top[::-1])
+    route = orthowatch.solve(P, algorithm="optimal")
+    bends, length, _ = optimal_rect_float(as_fraction_ring(P.tolist()))
+    assert (route.bends, exact_length(route.points)) == (bends, length)
+
+
+@pytest.mark.parametrize("options", [
+    {"visibility": "axis"},
+    {"start": (0, 0)},
+])
+def test_optimal_refuses_what_is_not_proved(options):
+    Z = [(0, 0), (2, 0), (2, 2), (3, 2), (3, 3), (1, 3), (1, 1), (0, 1)]
+    with pytest.raises(orthowatch.InvalidArgumentError, match="docs/optimal.md"):
+        orthowatch.solve(Z, algorithm="optimal", **options)
+
+
+def test_optimal_refuses_large_and_non_monotone_polygons():
+    with pytest.raises(orthowatch.InvalidArgumentError, match="10000 vertices"):
+        orthowatch.solve(orthowatch.generate(10002, seed=1), algorithm="optimal")
+    spiral = orthowatch.generate(40, kind="spiral", seed=2)
+    with pytest.raises(orthowatch.NotMonotoneError, match="nor is it y-monotone"):
+        orthowatch.solve(spiral, algorithm="optimal")
+
+
+def test_cli_runs_the_optimal_algorithm(tmp_path):
+    path = tmp_path / "u.json"
+    path.write_text(json.dumps({"vertices": [[0, 0], [3, 0], [3, 3], [2, 3], [2, 1], [1, 1],
+                                             [1, 3], [0, 3]]}))
+    out = subprocess.run([sys.executable, "-m", "orthowatch", "solve", str(path), "--algorithm",
+                          "optimal", "--json"], capture_output=True, text=True, check=True)
+    result = json.loads(out.stdout)
+    assert result["algorithm"] == "optimal"
+    assert result["bends"] == 0 and result["length"] == 1.0
+    bad = subprocess.run([sys.executable, "-m", "orthowatch", "solve", str(path), "--algorithm",
+                          "optimal", "--visibility", "axis"], capture_output=True, text=True)
+    assert bad.returncode == 2
+    assert len(bad.stderr.strip().splitlines()) == 1 and "optimal" in bad.stderr

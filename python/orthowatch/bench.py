@@ -16,6 +16,11 @@ n >= 10^5; ns/vertex flat within 2x from 10^4 to 10^7.
 ``python -m orthowatch.bench --path`` prints the solve time on snakes (path polygons that are not
 x-monotone, ``generate(kind="snake")``) for n = 10^3 ... 10^6.
 
+``python -m orthowatch.bench --optimal [--count C]`` prints, for n = 10^2, 10^3, 10^4 and C generated
+polygons each ("rect", no start), how often the paper's route has more bends than
+``algorithm="optimal"`` (and how many more), how often it has as many bends but is longer (and
+the mean relative excess), and both C++ times.
+
 ``python -m orthowatch.bench --verify`` prints instead, for n = 10^2 ... 10^5, the time of
 ``orthowatch.verify`` (exact, CGAL) on the paper's route under both models (target: <= 2 s at
 10^4 vertices, near-linear growth), with the route's size and time per vertex.
@@ -29,6 +34,7 @@ import resource
 import subprocess
 import sys
 import time
+from fractions import Fraction
 from typing import Callable, Dict, List
 
 import numpy as np
@@ -138,6 +144,49 @@ def path_table(sizes: List[int], repeat: int) -> None:
                       f"{auto_s * 1e3:>9.3f} {auto_runs[0][3]:>10}", flush=True)
 
 
+OPTIMAL_SIZES = [100, 1000, 10000]
+
+
+def _exact_length(points: np.ndarray) -> Fraction:
+    pts = [(Fraction(float(x)), Fraction(float(y))) for x, y in points]
+    return sum((abs(a[0] - b[0]) + abs(a[1] - b[1]) for a, b in zip(pts, pts[1:])), Fraction(0))
+
+
+def optimal_table(sizes: List[int], count: int) -> None:
+    """The paper's route against the optimum ("rect", float variant) on generated polygons."""
+    from . import _core
+    from ._generate import generate
+
+    print(f"orthowatch.bench --optimal: visibility=rect, no start; {count} generate(n) polygons "
+          "per size; extra = paper - optimum; C++ core time (mean)")
+    print(f"{'n':>7} {'paper more bends':>17} {'extra bends: 1/2/3+':>20} "
+          f"{'same bends, longer':>19} {'mean excess length':>19} {'optimal ms':>11} "
+          f"{'paper ms':>9}")
+    for n in sizes:
+        more = longer = 0
+        extra = [0, 0, 0]
+        excess: List[float] = []
+        t_opt = t_paper = 0.0
+        for seed in range(count):
+            vertices = np.ascontiguousarray(generate(n - n % 2, seed=seed), np.float64)
+            o_pts, o_bends, _, _, o_s = _core.solve_timed(vertices, "rect", "optimal", None, "x")
+            p_pts, p_bends, _, _, p_s = _core.solve_timed(vertices, "rect", "paper", None, "x")
+            t_opt += o_s
+            t_paper += p_s
+            if p_bends > o_bends:
+                more += 1
+                extra[min(p_bends - o_bends, 3) - 1] += 1
+            else:
+                lo, lp = _exact_length(o_pts), _exact_length(p_pts)
+                if lp > lo:
+                    longer += 1
+                    excess.append(float((lp - lo) / lo))
+        mean_excess = f"{100 * sum(excess) / len(excess):.2f} %" if excess else "-"
+        print(f"{n:>7d} {more:>10d} of {count:<4d} {'/'.join(map(str, extra)):>20} "
+              f"{longer:>12d} of {count:<4d} {mean_excess:>19} {t_opt / count * 1e3:>11.3f} "
+              f"{t_paper / count * 1e3:>9.3f}", flush=True)
+
+
 def main(argv: List[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m orthowatch.bench")
     parser.add_argument("--sizes", type=int, nargs="+", default=DEFAULT_SIZES)
@@ -145,8 +194,14 @@ def main(argv: List[str] | None = None) -> int:
     parser.add_argument("--visibility", choices=("rect", "axis"), default="rect")
     parser.add_argument("--verify", action="store_true", help="benchmark orthowatch.verify")
     parser.add_argument("--path", action="store_true", help="benchmark path polygons (snakes)")
+    parser.add_argument("--optimal", action="store_true",
+                        help="the paper's route against algorithm='optimal' (rect)")
+    parser.add_argument("--count", type=int, default=100, help="polygons per size (--optimal)")
     parser.add_argument("--one", type=int, help=argparse.SUPPRESS)  # child process mode
     args = parser.parse_args(argv)
+    if args.optimal:
+        optimal_table(args.sizes if args.sizes != DEFAULT_SIZES else OPTIMAL_SIZES, args.count)
+        return 0
     if args.verify:
         verify_table(args.sizes if args.sizes != DEFAULT_SIZES else VERIFY_SIZES)
         return 0

@@ -320,3 +320,66 @@ def optimal_rect_fixed_unimodal(ring, start):
                     best[st2] = cost
                     heapq.heappush(heap, (cost[0], cost[1], st2))
     return best_total
+
+
+# ------------------------------------------------------ the fixed variant (checked, not proved)
+
+
+def _mirror_points(pts):
+    return [(-x, y) for x, y in pts]
+
+
+def _mirror_columns(cols):
+    return [(-x1, -x0, l, u) for x0, x1, l, u in reversed(cols)]
+
+
+def lazy_left_follower(cols, path):
+    """The eager follower of the path mirrored in x: its column is the smallest x so far."""
+    return _mirror_points(eager_follower(_mirror_columns(cols), _mirror_points(path)))
+
+
+def _first_time_at(route, x):
+    for i, (p, q) in enumerate(zip(route, route[1:])):
+        if p[0] == x:
+            return (i, Fraction(0))
+        if q[0] == x:
+            return (i, Fraction(1))
+    raise ValueError("the route never reaches x")  # pragma: no cover - x is the route's extreme
+
+
+def _unimodal_candidates_one_side(cols, route):
+    """Candidates that first run to the left end (see unimodal_from_route)."""
+    a = min(p[0] for p in route)
+    b = max(p[0] for p in route)
+    box_l, box_r = targets(cols, a, b)
+    alpha = _first_time_at(route, a)
+    end = (len(route) - 2, Fraction(1))
+    head = lazy_left_follower(cols, simplify(_window(route, (0, Fraction(0)), alpha)))
+    out = [simplify(head + eager_follower(cols, simplify(_window(route, alpha, end))))]
+    for t_l, p_l in witnesses(route, box_l):
+        for t_r, p_r in witnesses(route, box_r):
+            if t_l > t_r:
+                continue
+            tail = eager_follower(cols, simplify(_window(route, t_l, t_r))) + [(b, p_r[1])]
+            if t_l < alpha:  # run left along R until w_L, then along its left ray to x = a
+                head = lazy_left_follower(cols, simplify(_window(route, (0, Fraction(0)), t_l)))
+            out.append(simplify(head + [(a, p_l[1])] + tail))
+    return out
+
+
+def unimodal_from_route(ring, route):
+    """x-unimodal routes from the covering route's first point, for the fixed variant.
+
+    Running first to the left end: (1) the lazy left follower of R up to its first visit to
+    x = a, then the eager follower of the rest; (2) for witnesses w_L, w_R in time order: the
+    left follower up to x = a (or up to w_L and then along w_L's left ray), a vertical at x = a to
+    the universal height h_L, w_L's left ray, the eager follower from w_L to w_R, and w_R's right
+    ray to the universal point (b, h_R).  The same mirrored for running first to the right.
+    Conjecture 2 of docs/optimal.md: one of them covers and is no worse than R."""
+    cols = columns(ring)
+    route = simplify(route)
+    if len(route) == 1:
+        return [route]
+    out = _unimodal_candidates_one_side(cols, route)
+    mirrored = _unimodal_candidates_one_side(_mirror_columns(cols), _mirror_points(route))
+    return out + [_mirror_points(c) for c in mirrored]

@@ -170,3 +170,30 @@ def test_universal_ends_do_not_suffice_in_the_fixed_variant():
     universal = optimal_rect_fixed_unimodal(as_fraction_ring(P), s)
     assert exact[:2] == (1, Fr(7, 2)), exact
     assert universal[0] == exact[0] + 1, universal
+
+
+def test_conjecture_2_fixed_routes_have_unimodal_replacements():
+    """Every covering route R from its first point s has an x-unimodal replacement from s (one
+    of unimodal_from_route's candidates) that covers and has no more bends and no more length.
+    Checked, not proved (docs/optimal.md, Conjecture 2)."""
+    from normal_form import unimodal_from_route
+
+    routes = strictly = 0
+    for P, ring, cols, R in _covering_routes(11):
+        R = [p for k, p in enumerate(R) if k == 0 or p != R[k - 1]]
+        bends, length = route_bends(R), route_length(R)
+        best = None
+        for S in unimodal_from_route(ring, R):
+            assert S[0] == R[0] and inside(cols, S), (P, R, S)
+            if route_bends(S) <= bends and route_length(S) <= length and covers(P, S, "rect"):
+                best = S
+                break
+        assert best is not None, (P, R)
+        directions = [q[0] > p[0] for p, q in zip(best, best[1:]) if q[0] != p[0]]
+        assert sum(d != e for d, e in zip(directions, directions[1:])) <= 1, best  # x-unimodal
+        routes += 1
+        strictly += route_bends(best) < bends
+        if routes >= (4000 if FULL else 800):
+            break
+    assert routes >= (4000 if FULL else 800), routes
+    assert strictly >= routes // 3

@@ -112,15 +112,21 @@ inline route swapped(route r) {
   return r;  // swapping the axes keeps every turn a turn: the route stays normalised
 }
 
-// The y frame on the caller's raw vertices (so that error messages keep the caller's indices).
-// A failure of the frame itself is reported in the caller's coordinates, as a rectangle of the
-// horizontal decomposition.
-inline route solve_y_frame(const double* xy, std::size_t n, const solve_options& options) {
+// The vertices with x and y swapped, in the caller's order (so that error messages keep the
+// caller's vertex indices).
+inline std::vector<double> transposed(const double* xy, std::size_t n) {
   std::vector<double> yx(2 * n);
   for (std::size_t i = 0; i < n; ++i) {
     yx[2 * i] = xy[2 * i + 1];
     yx[2 * i + 1] = xy[2 * i];
   }
+  return yx;
+}
+
+// The y frame on the caller's raw vertices. A failure of the frame itself is reported in the
+// caller's coordinates, as a rectangle of the horizontal decomposition.
+inline route solve_y_frame(const double* xy, std::size_t n, const solve_options& options) {
+  const std::vector<double> yx = transposed(xy, n);
   const ring r = ring::from_xy(yx.data(), n);
   try {
     return swapped(solve_x_frame(r, options, swapped(options.start)).path);
@@ -196,11 +202,7 @@ inline void check_optimal_applies(std::size_t n, const solve_options& options) {
 }
 
 inline route optimal_in_y_frame(const double* xy, std::size_t n) {
-  std::vector<double> yx(2 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    yx[2 * i] = xy[2 * i + 1];
-    yx[2 * i + 1] = xy[2 * i];
-  }
+  const std::vector<double> yx = transposed(xy, n);
   const ring r = ring::from_xy(yx.data(), n);
   try {
     return swapped(optimal_route_rect(decompose_x_monotone(r)));

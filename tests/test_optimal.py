@@ -140,3 +140,13 @@ def test_cli_runs_the_optimal_algorithm(tmp_path):
                           "optimal", "--visibility", "axis"], capture_output=True, text=True)
     assert bad.returncode == 2
     assert len(bad.stderr.strip().splitlines()) == 1 and "optimal" in bad.stderr
+
+
+def test_optimal_lengths_are_exact_at_extreme_magnitudes():
+    """x near 1e-300 and y near 1e300: the length comparisons take exact_sum's exact path."""
+    base = [(0, 0), (2, 0), (2, 2), (4, 2), (4, 4), (5, 4), (5, 5), (3, 5), (3, 3), (1, 3),
+            (1, 1), (0, 1)]
+    P = np.array([(x * 1e-300, y * 1e300 + (7e299 if y > 2 else 0)) for x, y in base])
+    route = orthowatch.solve(P, algorithm="optimal")
+    bends, length, _ = optimal_rect_float(as_fraction_ring(P.tolist()))
+    assert (route.bends, exact_length(route.points)) == (bends, length) and bends == 2

@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "detail/select.hpp"
 #include "route.hpp"
 #include "slabs.hpp"
 
@@ -36,63 +37,80 @@ struct group_table {
 // balanced groups (Algorithm 1) and the two trimming cuts (Algorithm 2 under "rect").
 //
 // Whether a slab opens a new group or moves the right cut is data-dependent and close to random,
-// so the per-slab work is written as selections, not branches: the current group is always
-// written to the slot at `closed_` and that count advances only when a new group opens.
-class paper_scan {
- public:
-  // Slots are left uninitialised (balanced_group is trivial): only the used ones are touched.
-  explicit paper_scan(std::size_t max_slabs) : slots_(new balanced_group[max_slabs + 1]) {}
+// so the per-slab work is written as branch-free selections (select_if): the current group is always
+// written to the slot at `closed` and that count advances only when a new group opens.
+//
+// The state is trivially copyable and holds the group buffer by a plain pointer, so that the slab
+// walk can keep all of it in registers (detail::walk_slabs takes its visitor by value).
+struct paper_scan_state {
+  balanced_group* slots;  // the first `closed` are finished groups
+  std::size_t closed = 0;
+  balanced_group current{};
+  bool started = false, left_cut_found = false;
+  double left_cut = 0, right_cut = 0, prev_lo = 0, prev_hi = 0;
 
   void operator()(double x_left, double x_right, double lo, double hi) {
-    if (!started_) {
+    if (!started) {
       start(x_left, x_right, lo, hi);
       return;
     }
     // Left cut: the first slab t with hi_t >= hi_{t+1} or lo_t <= lo_{t+1} (its upper edge a local
     // maximum or its lower edge a local minimum); a = x_{t+1}, the left end of this slab.
-    if (!left_cut_found_ && ((prev_hi_ >= hi) | (prev_lo_ <= lo))) {
-      left_cut_found_ = true;
-      left_cut_ = x_left;
+    if (!left_cut_found && ((prev_hi >= hi) | (prev_lo <= lo))) {
+      left_cut_found = true;
+      left_cut = x_left;
     }
     // Right cut: the last slab t with hi_t >= hi_{t-1} or lo_t <= lo_{t-1}; b = x_t.
-    right_cut_ = ((hi >= prev_hi_) | (lo <= prev_lo_)) ? x_left : right_cut_;
+    right_cut = select_if((hi >= prev_hi) | (lo <= prev_lo), x_left, right_cut);
     // Algorithm 1, line 3 read as intended: a slab whose closed interval misses the corridor
     // starts a new group.
-    const bool opens = (hi < current_.low) | (lo > current_.high);
-    slots_[closed_] = current_;
-    closed_ += opens;
-    const double low = current_.low > lo ? current_.low : lo;
-    const double high = current_.high < hi ? current_.high : hi;
-    current_.x_start = opens ? x_left : current_.x_start;
-    current_.x_end = x_right;
-    current_.low = opens ? lo : low;
-    current_.high = opens ? hi : high;
-    prev_lo_ = lo;
-    prev_hi_ = hi;
-  }
-
-  // Closes the scan; returns the groups, and the cuts a and b through the arguments.
-  group_table finish(double& left_cut, double& right_cut) {
-    slots_[closed_] = current_;
-    left_cut = left_cut_found_ ? left_cut_ : current_.x_end;  // t = m - 1: a = x_m
-    right_cut = right_cut_;
-    return {std::move(slots_), closed_ + 1};
+    const bool opens = (hi < current.low) | (lo > current.high);
+    slots[closed] = current;
+    closed += opens;
+    const double low = current.low > lo ? current.low : lo;
+    const double high = current.high < hi ? current.high : hi;
+    current.x_start = select_if(opens, x_left, current.x_start);
+    current.x_end = x_right;
+    current.low = select_if(opens, lo, low);
+    current.high = select_if(opens, hi, high);
+    prev_lo = lo;
+    prev_hi = hi;
   }
 
  private:
   void start(double x_left, double x_right, double lo, double hi) {
-    started_ = true;
-    current_ = {x_left, x_right, lo, hi};
-    right_cut_ = x_left;  // t = 0: b = x_0
-    prev_lo_ = lo;
-    prev_hi_ = hi;
+    started = true;
+    current = {x_left, x_right, lo, hi};
+    right_cut = x_left;  // t = 0: b = x_0
+    prev_lo = lo;
+    prev_hi = hi;
+  }
+};
+
+// The scan with its group buffer.
+class paper_scan {
+ public:
+  // Slots are left uninitialised (balanced_group is trivial): only the used ones are touched.
+  explicit paper_scan(std::size_t max_slabs)
+      : slots_(new balanced_group[max_slabs + 1]), state_{slots_.get()} {}
+
+  void operator()(double x_left, double x_right, double lo, double hi) {
+    state_(x_left, x_right, lo, hi);
+  }
+  // All slabs of a ring, validating it (see for_each_slab).
+  void scan_ring(const ring& r) { state_ = walk_slabs(r, state_); }
+
+  // Closes the scan; returns the groups, and the cuts a and b through the arguments.
+  group_table finish(double& left_cut, double& right_cut) {
+    state_.slots[state_.closed] = state_.current;
+    left_cut = state_.left_cut_found ? state_.left_cut : state_.current.x_end;  // t = m - 1: a = x_m
+    right_cut = state_.right_cut;
+    return {std::move(slots_), state_.closed + 1};
   }
 
-  std::unique_ptr<balanced_group[]> slots_;  // the first closed_ are finished groups
-  std::size_t closed_ = 0;
-  balanced_group current_{};
-  bool started_ = false, left_cut_found_ = false;
-  double left_cut_ = 0, right_cut_ = 0, prev_lo_ = 0, prev_hi_ = 0;
+ private:
+  std::unique_ptr<balanced_group[]> slots_;
+  paper_scan_state state_;
 };
 
 // Algorithm 3: align heights minimising the total connector length.
@@ -105,9 +123,9 @@ inline std::vector<double> align_heights(const group_table& g) {
   }
   y[0] = g[0].high < g[1].high ? g[0].high : g[0].low;
   y[k - 1] = g[k - 1].high < g[k - 2].high ? g[k - 1].high : g[k - 1].low;
-  for (std::size_t i = 1; i + 1 < k; ++i) {
-    const bool peak = g[i - 1].high < g[i].high && g[i].high > g[i + 1].high;
-    y[i] = peak ? g[i].low : g[i].high;
+  for (std::size_t i = 1; i + 1 < k; ++i) {  // peaks are close to random: no branches
+    const bool peak = (g[i - 1].high < g[i].high) & (g[i].high > g[i + 1].high);
+    y[i] = select_if(peak, g[i].low, g[i].high);
   }
   return y;
 }
@@ -116,10 +134,10 @@ inline std::vector<double> align_heights(const group_table& g) {
 class align_path {
  public:
   align_path(const group_table& groups, const std::vector<double>& y) : groups_(&groups) {
-    pts_.resize(2 * groups.size());
+    pts_.reserve(2 * groups.size());  // not resize: zero-filling first would be a second pass
     for (std::size_t g = 0; g < groups.size(); ++g) {
-      pts_[2 * g] = {groups[g].x_start, y[g]};
-      pts_[2 * g + 1] = {groups[g].x_end, y[g]};
+      pts_.push_back({groups[g].x_start, y[g]});
+      pts_.push_back({groups[g].x_end, y[g]});
     }
   }
 
@@ -269,7 +287,7 @@ inline route paper_route(const slabs& s, visibility vis, const std::optional<poi
 // arrays. Throws like decompose_x_monotone, then invalid_start_error for a bad start.
 inline route paper_route(const ring& r, visibility vis, const std::optional<point>& start = {}) {
   detail::paper_scan scan(r.size() / 2);  // a ring of n vertices has at most n/2 - 1 slabs
-  for_each_slab(r, scan);
+  scan.scan_ring(r);
   if (start) check_start(r, *start);
   return detail::paper_route_from_scan(scan, vis, start);
 }

@@ -53,9 +53,10 @@ inline edge_kind classify_edge(point a, point b) {
   return edge_kind::diagonal;
 }
 
-// Sign of the step from a to b along its axis (+1 or -1); a != b, edge axis-parallel.
+// Sign of the step from a to b along its axis (+1 or -1); a != b, edge axis-parallel. Both
+// comparisons are evaluated (`|`, not `||`): on a route the direction is close to random.
 inline int step_sign(point a, point b) {
-  return (a.x < b.x || a.y < b.y) ? 1 : -1;
+  return ((a.x < b.x) | (a.y < b.y)) ? 1 : -1;
 }
 
 }  // namespace detail

@@ -15,7 +15,11 @@
 #include <algorithm>
 #include <cstddef>
 #include <string>
+#include <type_traits>
 #include <vector>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "detail/simplicity.hpp"
 #include "errors.hpp"
@@ -50,68 +54,203 @@ inline std::size_t leftmost_edge(const ring& r) {
 }
 
 // One boundary chain walked from the leftmost edge, standing at the left end of a horizontal
-// edge. The walk direction along the ring is a template parameter, so a step is one conditional
-// wrap.
+// edge. The walk direction along the ring is a template parameter.
 template <bool Forward>
 struct chain_walk {
   const double* xy;
   std::size_t n;
   std::size_t at;  // vertex index of the current horizontal edge's left end
 
-  std::size_t step(std::size_t i) const {
-    if constexpr (Forward) return i + 1 == n ? 0 : i + 1;
-    else return i == 0 ? n - 1 : i - 1;
+  std::size_t step(std::size_t i) const { return ahead<true>(i, 1); }
+  std::size_t back2(std::size_t i) const {
+    if constexpr (Forward) return i >= 2 ? i - 2 : i + n - 2;
+    else return i + 2 >= n ? i + 2 - n : i + 2;
   }
-  std::size_t step2(std::size_t i) const {
-    if constexpr (Forward) return i + 2 >= n ? i + 2 - n : i + 2;
-    else return i >= 2 ? i - 2 : i + n - 2;
+  // The vertex k <= 3 places further along the chain. Without Wrap the caller knows that the
+  // ring's end is not crossed (near_wrap is false), which saves a comparison per index.
+  template <bool Wrap>
+  std::size_t ahead(std::size_t i, std::size_t k) const {
+    if constexpr (Forward) return Wrap && i + k >= n ? i + k - n : i + k;
+    else return Wrap && i < k ? i + n - k : i - k;
   }
-  double x(std::size_t i) const { return xy[2 * i]; }
-  double y(std::size_t i) const { return xy[2 * i + 1]; }
+  // Whether ahead<false>(i, k) could be wrong for some k <= 3 (merge_position looks 3 ahead).
+  bool near_wrap(std::size_t i) const {
+    if constexpr (Forward) return i + 3 >= n;
+    else return i < 3;
+  }
+  const double* x_at(std::size_t i) const { return xy + 2 * i; }
+  const double* y_at(std::size_t i) const { return xy + 2 * i + 1; }
 };
 
+// Two doubles, one per chain (upper, lower), and a per-chain mask. A merge step selects, for
+// each chain, between its current and its next edge on an unpredictable condition; compilers
+// turn such selections of plain doubles into branches, so with SSE2 they are explicit masks.
+#if defined(__SSE2__)
+struct chain_pair {
+  __m128d v;  // lane 0: upper chain, lane 1: lower chain
+  static chain_pair load(const double* up, const double* low) {
+    return {_mm_loadh_pd(_mm_load_sd(up), low)};
+  }
+  double up() const { return _mm_cvtsd_f64(v); }
+  double low() const { return _mm_cvtsd_f64(_mm_unpackhi_pd(v, v)); }
+};
+struct chain_mask {
+  __m128d m;
+  int bits() const { return _mm_movemask_pd(m); }  // bit 0: upper chain, bit 1: lower chain
+};
+inline chain_pair select(chain_mask c, chain_pair a, chain_pair b) {
+  return {_mm_or_pd(_mm_and_pd(c.m, a.v), _mm_andnot_pd(c.m, b.v))};
+}
+inline chain_mask operator&(chain_mask a, chain_mask b) { return {_mm_and_pd(a.m, b.m)}; }
+inline chain_pair swapped(chain_pair a) { return {_mm_shuffle_pd(a.v, a.v, 1)}; }
+// Lane 0 is a.up() < b.up() ? a.up() : b.up() (so also for -0 against +0), lane 1 likewise.
+inline chain_pair min(chain_pair a, chain_pair b) { return {_mm_min_pd(a.v, b.v)}; }
+inline chain_mask operator<=(chain_pair a, chain_pair b) { return {_mm_cmple_pd(a.v, b.v)}; }
+inline chain_mask not_greater(chain_pair a, chain_pair b) { return {_mm_cmpngt_pd(a.v, b.v)}; }
+#else
+struct chain_pair {
+  double u, l;
+  static chain_pair load(const double* up, const double* low) { return {*up, *low}; }
+  double up() const { return u; }
+  double low() const { return l; }
+};
+struct chain_mask {
+  bool u, l;
+  int bits() const { return int{u} | int{l} << 1; }
+};
+inline chain_pair select(chain_mask c, chain_pair a, chain_pair b) {
+  return {c.u ? a.u : b.u, c.l ? a.l : b.l};
+}
+inline chain_mask operator&(chain_mask a, chain_mask b) { return {a.u & b.u, a.l & b.l}; }
+inline chain_pair swapped(chain_pair a) { return {a.l, a.u}; }
+inline chain_pair min(chain_pair a, chain_pair b) {
+  return {a.u < b.u ? a.u : b.u, a.l < b.l ? a.l : b.l};
+}
+inline chain_mask operator<=(chain_pair a, chain_pair b) { return {a.u <= b.u, a.l <= b.l}; }
+inline chain_mask not_greater(chain_pair a, chain_pair b) { return {!(a.u > b.u), !(a.l > b.l)}; }
+#endif
+
+// Where both chains stand in the merge: their current horizontal edges and, loaded one step
+// early, the next ones. With the next edges in registers, a step is a selection between values
+// already there and the loads stay off the loop's critical path.
+template <class Up, class Low>
+struct merge_position {
+  Up up;
+  Low low;
+  std::size_t up_next, low_next;  // left ends of the next horizontal edges (past the vertical)
+  chain_pair h, x;                // heights of the current edges, x of their right ends
+  chain_pair next_h, next_x;      // the same for the next edges
+
+  // The edges `next` (the left end of a horizontal edge) and two further on.
+  template <bool Wrap>
+  void load_after(std::size_t u, std::size_t l, chain_pair& after_h, chain_pair& after_x) const {
+    after_h = chain_pair::load(up.y_at(u), low.y_at(l));
+    after_x = chain_pair::load(up.x_at(up.template ahead<Wrap>(u, 1)),
+                               low.x_at(low.template ahead<Wrap>(l, 1)));
+  }
+
+  merge_position(Up u, Low l) : up(u), low(l) {
+    up_next = up.template ahead<true>(up.at, 2);
+    low_next = low.template ahead<true>(low.at, 2);
+    load_after<true>(up.at, low.at, h, x);
+    load_after<true>(up_next, low_next, next_h, next_x);
+  }
+
+  // Moves each chain whose `step` is set to its next edge. The edge after the next is loaded
+  // either way (unconditional loads do not wait for the comparison that decides the step).
+  template <bool Wrap>
+  void advance(chain_mask step) {
+    const int bits = step.bits();
+    chain_pair after_h, after_x;
+    load_after<Wrap>(up.template ahead<Wrap>(up_next, 2), low.template ahead<Wrap>(low_next, 2),
+                     after_h, after_x);
+    h = select(step, next_h, h);
+    x = select(step, next_x, x);
+    next_h = select(step, after_h, next_h);
+    next_x = select(step, after_x, next_x);
+    up_next = up.template ahead<Wrap>(up_next, static_cast<std::size_t>(bits << 1 & 2));
+    low_next = low.template ahead<Wrap>(low_next, static_cast<std::size_t>(bits & 2));
+  }
+  std::size_t up_at() const { return up.back2(up_next); }
+  std::size_t low_at() const { return low.back2(low_next); }
+};
+
+// The error of a failed merge step, found again with the checks in their documented order.
+// `p` is taken by value: the merge's position must not have its address taken, or it would be
+// kept in memory instead of registers.
+template <class Position>
+[[noreturn]] void reject_step(const ring& r, const Position p, double nx, chain_mask step) {
+  const bool step_up = step.bits() & 1, step_low = step.bits() & 2;
+  const bool up_back = step_up && !(p.next_x.up() > nx);
+  const bool low_back = step_low && !(p.next_x.low() > nx);
+  if (up_back || low_back)
+    reject_not_monotone(r, up_back ? p.up.step(p.up_next) : p.low.step(p.low_next),
+                        std::string("the ") + (up_back ? "upper" : "lower") +
+                            " boundary chain turns back to the left");
+  reject_not_monotone(r, step_up ? p.up_next : p.up_at(),
+                      "the boundary chains meet at x = " + format_number(nx));
+}
+
 // The merge of the two chains by x (see for_each_slab). Which chain steps next is data-dependent
-// and unpredictable, so both candidate steps are computed and selected without branches.
+// and unpredictable, so both candidate steps are computed and selected without branches. The
+// visitor is held by value and returned: a small visitor then lives in registers for the whole
+// walk (through a reference, each of its stores to memory might alias its own state).
 template <class Up, class Low, class Visit>
-void merge_chains(const ring& r, Up up, Low low, Visit& visit) {
+Visit merge_chains(const ring& r, Up up, Low low, Visit visit) {
   const double xmax = r.max_x();
+  merge_position<Up, Low> p(up, low);
   double x = r[up.at].x;
-  double uh = up.y(up.at), lh = low.y(low.at);
-  double ux = up.x(up.step(up.at)), lx = low.x(low.step(low.at));
+  // Later columns are checked at the boundary before them (below), which also gives lo < hi.
+  if (!(p.h.low() < p.h.up())) reject_not_monotone(r, up.at, "the boundary chains meet");
   for (;;) {
-    if (!(lh < uh)) reject_not_monotone(r, up.at, "the boundary chains meet");
-    const double nx = ux < lx ? ux : lx;
-    visit(x, nx, lh, uh);
+    const chain_pair other_x = swapped(p.x);
+    const chain_pair nxs = min(p.x, other_x);  // both lanes equal to nx (up to the sign of 0)
+    const double nx = nxs.up();                // ux < lx ? ux : lx
+    visit(x, nx, p.h.low(), p.h.up());
     if (nx == xmax) break;
-    // Candidate next horizontal edges of both chains, past the vertical edge at nx.
-    const std::size_t u2 = up.step2(up.at), l2 = low.step2(low.at);
-    const double u2h = up.y(u2), u2x = up.x(up.step(u2));
-    const double l2h = low.y(l2), l2x = low.x(low.step(l2));
-    const bool step_up = ux == nx, step_low = lx == nx;
-    const bool up_back = step_up & !(u2x > nx), low_back = step_low & !(l2x > nx);
-    if (up_back | low_back)
-      reject_not_monotone(r, up_back ? up.step(u2) : low.step(l2),
-                          std::string("the ") + (up_back ? "upper" : "lower") +
-                              " boundary chain turns back to the left");
-    const double uh_next = step_up ? u2h : uh, lh_next = step_low ? l2h : lh;
-    // At the boundary the column must still be one interval of positive length.
-    if (!((lh > lh_next ? lh : lh_next) < (uh < uh_next ? uh : uh_next)))
-      reject_not_monotone(r, step_up ? u2 : up.at,
-                          "the boundary chains meet at x = " + format_number(nx));
-    up.at = step_up ? u2 : up.at;
-    low.at = step_low ? l2 : low.at;
-    ux = step_up ? u2x : ux;
-    lx = step_low ? l2x : lx;
-    uh = uh_next;
-    lh = lh_next;
+    // The chains whose vertical edge is at nx step (ux <= lx is ux == nx).
+    const chain_mask step = p.x <= other_x;
+    // Past the vertical edge at nx each stepping chain must move right again, and the column
+    // must still be one interval of positive length.
+    const chain_mask back = step & not_greater(p.next_x, nxs);
+    const chain_pair h_next = select(step, p.next_h, p.h);
+    const double lo = p.h.low(), lo_next = h_next.low(), hi = p.h.up(), hi_next = h_next.up();
+    const bool pinched = !((lo > lo_next ? lo : lo_next) < (hi < hi_next ? hi : hi_next));
+    if ((back.bits() != 0) | pinched) reject_step(r, p, nx, step);
+    // Only near the ring's end (at most one chain crosses it, once) do indices need the wrap.
+    if (p.up.near_wrap(p.up_next) | p.low.near_wrap(p.low_next)) p.template advance<true>(step);
+    else p.template advance<false>(step);
     x = nx;
   }
   // Both chains end at xmax; they must end at the two vertices of one vertical edge, or the ring
   // continues between them and some vertical line meets P more than once.
-  const std::size_t up_end = up.step(up.at), low_end = low.step(low.at);
+  const std::size_t up_end = up.step(p.up_at()), low_end = low.step(p.low_at());
   if (up.step(up_end) != low_end)
     reject_not_monotone(r, up.step(up_end),
                         "the vertical line at the rightmost x meets P more than once");
+  return visit;
+}
+
+// for_each_slab's visitor, by reference (merge_chains copies what it is given).
+template <class Visit>
+struct visit_by_reference {
+  Visit* visit;
+  void operator()(double x_left, double x_right, double lo, double hi) const {
+    (*visit)(x_left, x_right, lo, hi);
+  }
+};
+
+// for_each_slab with the visitor taken by value and returned (see merge_chains).
+template <class Visit>
+Visit walk_slabs(const ring& r, Visit visit) {
+  const std::size_t n = r.size(), left = leftmost_edge(r);
+  const std::size_t left_next = left + 1 == n ? 0 : left + 1;
+  const double* xy = r.interleaved();
+  if (r[left_next].y > r[left].y)  // upper chain runs forward along the ring
+    return merge_chains(r, chain_walk<true>{xy, n, left_next}, chain_walk<false>{xy, n, left},
+                        visit);
+  return merge_chains(r, chain_walk<false>{xy, n, left}, chain_walk<true>{xy, n, left_next},
+                      visit);
 }
 
 }  // namespace detail
@@ -121,15 +260,7 @@ void merge_chains(const ring& r, Up up, Low low, Visit& visit) {
 // (self_intersection) naming the vertex; slabs already visited stay visited.
 template <class Visit>
 void for_each_slab(const ring& r, Visit&& visit) {
-  const std::size_t n = r.size(), left = detail::leftmost_edge(r);
-  const std::size_t left_next = left + 1 == n ? 0 : left + 1;
-  const double* xy = r.interleaved();
-  if (r[left_next].y > r[left].y)  // upper chain runs forward along the ring
-    detail::merge_chains(r, detail::chain_walk<true>{xy, n, left_next},
-                         detail::chain_walk<false>{xy, n, left}, visit);
-  else
-    detail::merge_chains(r, detail::chain_walk<false>{xy, n, left},
-                         detail::chain_walk<true>{xy, n, left_next}, visit);
+  detail::walk_slabs(r, detail::visit_by_reference<std::remove_reference_t<Visit>>{&visit});
 }
 
 // Validates `r` (see for_each_slab) and returns its slabs as arrays.

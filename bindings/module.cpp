@@ -6,9 +6,12 @@
 #include <pybind11/stl.h>
 
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <string>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 #include <orthowatch/covers.hpp>
 #include <orthowatch/decomposition.hpp>
@@ -50,23 +53,30 @@ solve_result solve_raw(const vertex_array& vertices, const std::string& visibili
   return out;
 }
 
-py::array_t<double> points_array(const orthowatch::route& r) {
-  py::array_t<double> pts({static_cast<py::ssize_t>(r.points.size()), py::ssize_t{2}});
-  auto m = pts.mutable_unchecked<2>();
-  for (std::size_t i = 0; i < r.points.size(); ++i) {
-    m(i, 0) = r.points[i].x;
-    m(i, 1) = r.points[i].y;
-  }
-  return pts;
+// The route's points as an (n, 2) float64 array that owns the route's own buffer (no copy: on
+// large routes a fresh array costs a pass and page faults). orthowatch::point is two doubles.
+static_assert(sizeof(orthowatch::point) == 2 * sizeof(double), "point must be two packed doubles");
+py::array_t<double> points_array(orthowatch::route&& r) {
+  using points = std::vector<orthowatch::point>;
+  auto owned = std::make_unique<points>(std::move(r.points));
+  const auto n = static_cast<py::ssize_t>(owned->size());
+  const auto* data = reinterpret_cast<const double*>(owned->data());
+  py::capsule free_when_done(owned.get(), [](void* p) { delete static_cast<points*>(p); });
+  owned.release();  // the capsule owns the points now
+  return py::array_t<double>({n, py::ssize_t{2}},
+                             {py::ssize_t{sizeof(orthowatch::point)}, py::ssize_t{sizeof(double)}},
+                             data, free_when_done);
 }
 
 py::tuple solve(const vertex_array& vertices, const std::string& visibility,
                 const std::string& algorithm,
                 const std::optional<std::tuple<double, double>>& start,
                 const std::string& orientation) {
-  const solve_result res = solve_raw(vertices, visibility, algorithm, start, orientation);
-  const orthowatch::route& r = res.found.path;
-  return py::make_tuple(points_array(r), r.bends(), r.length(),
+  solve_result res = solve_raw(vertices, visibility, algorithm, start, orientation);
+  orthowatch::route& r = res.found.path;
+  const std::size_t bends = r.bends();
+  const double length = r.length();
+  return py::make_tuple(points_array(std::move(r)), bends, length,
                         orthowatch::orientation_name(res.found.frame));
 }
 
@@ -74,9 +84,11 @@ py::tuple solve_timed(const vertex_array& vertices, const std::string& visibilit
                       const std::string& algorithm,
                       const std::optional<std::tuple<double, double>>& start,
                       const std::string& orientation) {
-  const solve_result res = solve_raw(vertices, visibility, algorithm, start, orientation);
-  const orthowatch::route& r = res.found.path;
-  return py::make_tuple(points_array(r), r.bends(), r.length(),
+  solve_result res = solve_raw(vertices, visibility, algorithm, start, orientation);
+  orthowatch::route& r = res.found.path;
+  const std::size_t bends = r.bends();
+  const double length = r.length();
+  return py::make_tuple(points_array(std::move(r)), bends, length,
                         orthowatch::orientation_name(res.found.frame), res.seconds);
 }
 

@@ -32,10 +32,7 @@ struct route {
   double length() const { return exact_length().value(); }
   detail::exact_sum exact_length() const {
     detail::exact_sum s;
-    for (std::size_t i = 1; i < points.size(); ++i) {
-      s.add_distance(points[i - 1].x, points[i].x);
-      s.add_distance(points[i - 1].y, points[i].y);
-    }
+    s.add_polyline(points.data(), points.size());
     return s;
   }
 };
@@ -52,12 +49,14 @@ inline bool continues_straight(point a, point b, point c) {
 // Builds a route from an orthogonal point sequence: drops repeats and straight-through points.
 // Works in place (the kept points are compacted to the front), so no second buffer is needed.
 inline route normalised_route(std::vector<point> pts) {
+  point* const out = pts.data();  // size and data in locals: the loop stores through `out`
+  const std::size_t n = pts.size();
   std::size_t kept = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    const point p = pts[i];
-    if (kept > 0 && pts[kept - 1] == p) continue;
-    while (kept >= 2 && continues_straight(pts[kept - 2], pts[kept - 1], p)) --kept;
-    pts[kept++] = p;
+  for (std::size_t i = 0; i < n; ++i) {
+    const point p = out[i];
+    if (kept > 0 && out[kept - 1] == p) continue;
+    while (kept >= 2 && continues_straight(out[kept - 2], out[kept - 1], p)) --kept;
+    out[kept++] = p;
   }
   pts.resize(kept);
   return route{std::move(pts)};

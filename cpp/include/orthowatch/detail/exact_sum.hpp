@@ -23,18 +23,37 @@ class exact_sum {
  public:
   // Adds |b - a| exactly.
   void add_distance(double a, double b) {
-    const double hi = a <= b ? b : a, lo = a <= b ? a : b;
+    if (fast_ && fast_step(sum_, a, b)) return;
+    go_exact();
+    add_exact(a, b);
+  }
+
+  // Adds the length of the polyline p[0], ..., p[n - 1] (|dx| + |dy| per segment), as
+  // add_distance would. While the sum is fast it is kept in a local: as a member, every step
+  // would wait for the previous step's store to reload. A coordinate that does not change adds 0
+  // exactly (the sum is never -0) and is skipped, so an orthogonal segment costs one step.
+  template <class Point>
+  void add_polyline(const Point* p, std::size_t n) {
+    std::size_t i = 1;
+    bool x_added = false;  // when the fast sum stops: segment i's x part is already in
     if (fast_) {
-      const double d = hi - lo, s = sum_ + d;
-      // Both steps exact (a NaN error from an overflow also fails the test).
-      if (rounding_error(hi, -lo, d) == 0.0 && rounding_error(sum_, d, s) == 0.0) {
-        sum_ = s;
-        return;
+      double sum = sum_;
+      for (; i < n; ++i) {
+        if (p[i - 1].x != p[i].x && !fast_step(sum, p[i - 1].x, p[i].x)) break;
+        if (p[i - 1].y != p[i].y && !fast_step(sum, p[i - 1].y, p[i].y)) {
+          x_added = true;
+          break;
+        }
       }
+      sum_ = sum;
+      if (i >= n) return;
       go_exact();
     }
-    add(hi, false);
-    add(lo, true);
+    for (; i < n; ++i) {
+      if (!x_added) add_exact(p[i - 1].x, p[i].x);
+      add_exact(p[i - 1].y, p[i].y);
+      x_added = false;
+    }
   }
 
   // Adds (negate: subtracts) another sum.
@@ -84,6 +103,21 @@ class exact_sum {
  private:
   static constexpr std::size_t limbs = 36;
   static constexpr int unit_exponent = -1074;  // the exact form counts units of 2^-1074
+
+  // Adds |b - a| to the fast sum `sum` if both steps are exact; else leaves it and says false.
+  static bool fast_step(double& sum, double a, double b) {
+    // Rounding is symmetric, so |b - a| is exact iff b - a is, and then it is max - min: no
+    // comparison of a and b (along a route their order is close to random).
+    const double diff = b - a, d = std::fabs(diff), s = sum + d;
+    // Both steps exact (a NaN error from an overflow also fails the test).
+    if (rounding_error(b, -a, diff) != 0.0 || rounding_error(sum, d, s) != 0.0) return false;
+    sum = s;
+    return true;
+  }
+  void add_exact(double a, double b) {  // exact form only
+    add(a <= b ? b : a, false);
+    add(a <= b ? a : b, true);
+  }
 
   // Knuth's TwoSum: the rounding error of s = fl(a + b); 0 iff the addition was exact.
   static double rounding_error(double a, double b, double s) {

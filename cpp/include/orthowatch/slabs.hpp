@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -77,6 +78,19 @@ struct chain_walk {
   bool near_wrap(std::size_t i) const {
     if constexpr (Forward) return i + 3 >= n;
     else return i < 3;
+  }
+  // Asks the cache for the vertex 64 places further along the chain. The merge's loads wait on
+  // its own comparisons, so on rings larger than the cache the hardware prefetcher alone does not
+  // run far enough ahead. The address is computed as an integer: it may lie outside the array,
+  // which a prefetch ignores (it never faults) but a pointer may not point to.
+  void prefetch_ahead(std::size_t i) const {
+#if defined(__GNUC__) || defined(__clang__)
+    constexpr std::uintptr_t distance = 64 * 2 * sizeof(double);
+    const auto at = reinterpret_cast<std::uintptr_t>(xy + 2 * i);
+    __builtin_prefetch(reinterpret_cast<const void*>(Forward ? at + distance : at - distance));
+#else
+    (void)i;
+#endif
   }
   const double* x_at(std::size_t i) const { return xy + 2 * i; }
   const double* y_at(std::size_t i) const { return xy + 2 * i + 1; }
@@ -170,6 +184,8 @@ struct merge_position {
     next_x = select(step, after_x, next_x);
     up_next = up.template ahead<Wrap>(up_next, static_cast<std::size_t>(bits << 1 & 2));
     low_next = low.template ahead<Wrap>(low_next, static_cast<std::size_t>(bits & 2));
+    up.prefetch_ahead(up_next);
+    low.prefetch_ahead(low_next);
   }
   std::size_t up_at() const { return up.back2(up_next); }
   std::size_t low_at() const { return low.back2(low_next); }

@@ -10,7 +10,7 @@
 #include <optional>
 #include <vector>
 
-#include "detail/select.hpp"
+#include "detail/bound_pair.hpp"
 #include "route.hpp"
 #include "slabs.hpp"
 
@@ -37,53 +37,61 @@ struct group_table {
 // balanced groups (Algorithm 1) and the two trimming cuts (Algorithm 2 under "rect").
 //
 // Whether a slab opens a new group or moves the right cut is data-dependent and close to random,
-// so the per-slab work is written as branch-free selections (select_if): the current group is always
-// written to the slot at `closed` and that count advances only when a new group opens.
+// so the per-slab work is written as branch-free selections (bound_pair.hpp): the current group
+// is always written to the slot at `closed` and that count advances only when a new group opens.
+// A slab (hi, lo) and the corridor (high, low) are bound_pairs, so that each test of an upper
+// against a lower value is one comparison of pairs.
 //
 // The state is trivially copyable and holds the group buffer by a plain pointer, so that the slab
 // walk can keep all of it in registers (detail::walk_slabs takes its visitor by value).
 struct paper_scan_state {
   balanced_group* slots;  // the first `closed` are finished groups
   std::size_t closed = 0;
-  balanced_group current{};
+  double x_start = 0, x_end = 0;  // the current group's X^start, X^end
+  bound_pair corridor{};          // its (M_g, m_g): the lowest upper and the highest lower edge
+  bound_pair prev{};              // the previous slab's (hi, lo)
   bool started = false, left_cut_found = false;
-  double left_cut = 0, right_cut = 0, prev_lo = 0, prev_hi = 0;
+  double left_cut = 0, right_cut = 0;
+
+  balanced_group current() const { return {x_start, x_end, corridor.low(), corridor.up()}; }
 
   void operator()(double x_left, double x_right, double lo, double hi) {
+    const bound_pair slab = bound_pair::of(hi, lo);
     if (!started) {
-      start(x_left, x_right, lo, hi);
+      start(x_left, x_right, slab);
       return;
     }
     // Left cut: the first slab t with hi_t >= hi_{t+1} or lo_t <= lo_{t+1} (its upper edge a local
     // maximum or its lower edge a local minimum); a = x_{t+1}, the left end of this slab.
-    if (!left_cut_found && ((prev_hi >= hi) | (prev_lo <= lo))) {
+    if (!left_cut_found && ((prev.up() >= hi) | (prev.low() <= lo))) {
       left_cut_found = true;
       left_cut = x_left;
     }
-    // Right cut: the last slab t with hi_t >= hi_{t-1} or lo_t <= lo_{t-1}; b = x_t.
-    right_cut = select_if((hi >= prev_hi) | (lo <= prev_lo), x_left, right_cut);
+    // Right cut: the last slab t with hi_t >= hi_{t-1} or lo_t <= lo_{t-1}; b = x_t. Per lane:
+    // prev_hi <= hi, lo <= prev_lo.
+    right_cut = select(either(combined(prev, slab) <= combined(slab, prev)), x_left, right_cut);
     // Algorithm 1, line 3 read as intended: a slab whose closed interval misses the corridor
-    // starts a new group.
-    const bool opens = (hi < current.low) | (lo > current.high);
-    slots[closed] = current;
-    closed += opens;
-    const double low = current.low > lo ? current.low : lo;
-    const double high = current.high < hi ? current.high : hi;
-    current.x_start = select_if(opens, x_left, current.x_start);
-    current.x_end = x_right;
-    current.low = select_if(opens, lo, low);
-    current.high = select_if(opens, hi, high);
-    prev_lo = lo;
-    prev_hi = hi;
+    // starts a new group. Per lane: hi < low, high < lo.
+    const bound_pair flipped = swapped(corridor);  // (low, high)
+    const bound_mask opens = either(combined(slab, flipped) < combined(flipped, slab));
+    slots[closed] = current();
+    closed += static_cast<std::size_t>(opens.bits() & 1);
+    // Otherwise the corridor narrows to (min(high, hi), max(low, lo)).
+    const bound_pair narrowed = combined(min(corridor, slab), max(corridor, slab));
+    corridor = select(opens, slab, narrowed);
+    x_start = select(opens, x_left, x_start);
+    x_end = x_right;
+    prev = slab;
   }
 
  private:
-  void start(double x_left, double x_right, double lo, double hi) {
+  void start(double x_left, double x_right, bound_pair slab) {
     started = true;
-    current = {x_left, x_right, lo, hi};
+    x_start = x_left;
+    x_end = x_right;
+    corridor = slab;
     right_cut = x_left;  // t = 0: b = x_0
-    prev_lo = lo;
-    prev_hi = hi;
+    prev = slab;
   }
 };
 
@@ -102,8 +110,8 @@ class paper_scan {
 
   // Closes the scan; returns the groups, and the cuts a and b through the arguments.
   group_table finish(double& left_cut, double& right_cut) {
-    state_.slots[state_.closed] = state_.current;
-    left_cut = state_.left_cut_found ? state_.left_cut : state_.current.x_end;  // t = m - 1: a = x_m
+    state_.slots[state_.closed] = state_.current();
+    left_cut = state_.left_cut_found ? state_.left_cut : state_.x_end;  // t = m - 1: a = x_m
     right_cut = state_.right_cut;
     return {std::move(slots_), state_.closed + 1};
   }

@@ -18,10 +18,8 @@
 #include <string>
 #include <type_traits>
 #include <vector>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
+#include "detail/bound_pair.hpp"
 #include "detail/simplicity.hpp"
 #include "errors.hpp"
 #include "polygon.hpp"
@@ -96,54 +94,6 @@ struct chain_walk {
   const double* y_at(std::size_t i) const { return xy + 2 * i + 1; }
 };
 
-// Two doubles, one per chain (upper, lower), and a per-chain mask. A merge step selects, for
-// each chain, between its current and its next edge on an unpredictable condition; compilers
-// turn such selections of plain doubles into branches, so with SSE2 they are explicit masks.
-#if defined(__SSE2__)
-struct chain_pair {
-  __m128d v;  // lane 0: upper chain, lane 1: lower chain
-  static chain_pair load(const double* up, const double* low) {
-    return {_mm_loadh_pd(_mm_load_sd(up), low)};
-  }
-  double up() const { return _mm_cvtsd_f64(v); }
-  double low() const { return _mm_cvtsd_f64(_mm_unpackhi_pd(v, v)); }
-};
-struct chain_mask {
-  __m128d m;
-  int bits() const { return _mm_movemask_pd(m); }  // bit 0: upper chain, bit 1: lower chain
-};
-inline chain_pair select(chain_mask c, chain_pair a, chain_pair b) {
-  return {_mm_or_pd(_mm_and_pd(c.m, a.v), _mm_andnot_pd(c.m, b.v))};
-}
-inline chain_mask operator&(chain_mask a, chain_mask b) { return {_mm_and_pd(a.m, b.m)}; }
-inline chain_pair swapped(chain_pair a) { return {_mm_shuffle_pd(a.v, a.v, 1)}; }
-// Lane 0 is a.up() < b.up() ? a.up() : b.up() (so also for -0 against +0), lane 1 likewise.
-inline chain_pair min(chain_pair a, chain_pair b) { return {_mm_min_pd(a.v, b.v)}; }
-inline chain_mask operator<=(chain_pair a, chain_pair b) { return {_mm_cmple_pd(a.v, b.v)}; }
-inline chain_mask not_greater(chain_pair a, chain_pair b) { return {_mm_cmpngt_pd(a.v, b.v)}; }
-#else
-struct chain_pair {
-  double u, l;
-  static chain_pair load(const double* up, const double* low) { return {*up, *low}; }
-  double up() const { return u; }
-  double low() const { return l; }
-};
-struct chain_mask {
-  bool u, l;
-  int bits() const { return int{u} | int{l} << 1; }
-};
-inline chain_pair select(chain_mask c, chain_pair a, chain_pair b) {
-  return {c.u ? a.u : b.u, c.l ? a.l : b.l};
-}
-inline chain_mask operator&(chain_mask a, chain_mask b) { return {a.u & b.u, a.l & b.l}; }
-inline chain_pair swapped(chain_pair a) { return {a.l, a.u}; }
-inline chain_pair min(chain_pair a, chain_pair b) {
-  return {a.u < b.u ? a.u : b.u, a.l < b.l ? a.l : b.l};
-}
-inline chain_mask operator<=(chain_pair a, chain_pair b) { return {a.u <= b.u, a.l <= b.l}; }
-inline chain_mask not_greater(chain_pair a, chain_pair b) { return {!(a.u > b.u), !(a.l > b.l)}; }
-#endif
-
 // Where both chains stand in the merge: their current horizontal edges and, loaded one step
 // early, the next ones. With the next edges in registers, a step is a selection between values
 // already there and the loads stay off the loop's critical path.
@@ -152,14 +102,14 @@ struct merge_position {
   Up up;
   Low low;
   std::size_t up_next, low_next;  // left ends of the next horizontal edges (past the vertical)
-  chain_pair h, x;                // heights of the current edges, x of their right ends
-  chain_pair next_h, next_x;      // the same for the next edges
+  bound_pair h, x;                // heights of the current edges, x of their right ends
+  bound_pair next_h, next_x;      // the same for the next edges
 
   // The edges `next` (the left end of a horizontal edge) and two further on.
   template <bool Wrap>
-  void load_after(std::size_t u, std::size_t l, chain_pair& after_h, chain_pair& after_x) const {
-    after_h = chain_pair::load(up.y_at(u), low.y_at(l));
-    after_x = chain_pair::load(up.x_at(up.template ahead<Wrap>(u, 1)),
+  void load_after(std::size_t u, std::size_t l, bound_pair& after_h, bound_pair& after_x) const {
+    after_h = bound_pair::load(up.y_at(u), low.y_at(l));
+    after_x = bound_pair::load(up.x_at(up.template ahead<Wrap>(u, 1)),
                                low.x_at(low.template ahead<Wrap>(l, 1)));
   }
 
@@ -173,9 +123,9 @@ struct merge_position {
   // Moves each chain whose `step` is set to its next edge. The edge after the next is loaded
   // either way (unconditional loads do not wait for the comparison that decides the step).
   template <bool Wrap>
-  void advance(chain_mask step) {
+  void advance(bound_mask step) {
     const int bits = step.bits();
-    chain_pair after_h, after_x;
+    bound_pair after_h, after_x;
     load_after<Wrap>(up.template ahead<Wrap>(up_next, 2), low.template ahead<Wrap>(low_next, 2),
                      after_h, after_x);
     h = select(step, next_h, h);
@@ -195,7 +145,7 @@ struct merge_position {
 // `p` is taken by value: the merge's position must not have its address taken, or it would be
 // kept in memory instead of registers.
 template <class Position>
-[[noreturn]] void reject_step(const ring& r, const Position p, double nx, chain_mask step) {
+[[noreturn]] void reject_step(const ring& r, const Position p, double nx, bound_mask step) {
   const bool step_up = step.bits() & 1, step_low = step.bits() & 2;
   const bool up_back = step_up && !(p.next_x.up() > nx);
   const bool low_back = step_low && !(p.next_x.low() > nx);
@@ -219,17 +169,17 @@ Visit merge_chains(const ring& r, Up up, Low low, Visit visit) {
   // Later columns are checked at the boundary before them (below), which also gives lo < hi.
   if (!(p.h.low() < p.h.up())) reject_not_monotone(r, up.at, "the boundary chains meet");
   for (;;) {
-    const chain_pair other_x = swapped(p.x);
-    const chain_pair nxs = min(p.x, other_x);  // both lanes equal to nx (up to the sign of 0)
+    const bound_pair other_x = swapped(p.x);
+    const bound_pair nxs = min(p.x, other_x);  // both lanes equal to nx (up to the sign of 0)
     const double nx = nxs.up();                // ux < lx ? ux : lx
     visit(x, nx, p.h.low(), p.h.up());
     if (nx == xmax) break;
     // The chains whose vertical edge is at nx step (ux <= lx is ux == nx).
-    const chain_mask step = p.x <= other_x;
+    const bound_mask step = p.x <= other_x;
     // Past the vertical edge at nx each stepping chain must move right again, and the column
     // must still be one interval of positive length.
-    const chain_mask back = step & not_greater(p.next_x, nxs);
-    const chain_pair h_next = select(step, p.next_h, p.h);
+    const bound_mask back = step & not_greater(p.next_x, nxs);
+    const bound_pair h_next = select(step, p.next_h, p.h);
     const double lo = p.h.low(), lo_next = h_next.low(), hi = p.h.up(), hi_next = h_next.up();
     const bool pinched = !((lo > lo_next ? lo : lo_next) < (hi < hi_next ? hi : hi_next));
     if ((back.bits() != 0) | pinched) reject_step(r, p, nx, step);

@@ -165,22 +165,38 @@ inline clean_scan scan_clean_ring(const double* a, std::size_t n) {
   const std::size_t len = 2 * n;
   std::size_t k = 0;
 #if defined(__SSE2__)
-  // Two vertices per step: lanes (a[k], a[k+1]) against (a[k+2], a[k+3]) and (a[k+4], a[k+5]).
-  const int expect_ab = fh ? 2 : 1, expect_bc = fh ? 1 : 2;
-  int bad = 0;
+  // Lanes (a[k], a[k+1]) against (a[k+2], a[k+3]) and (a[k+4], a[k+5]), two vertices at a time.
+  // Every test accumulates in registers and is read once at the end: `mismatch` collects the
+  // lanes whose equality differs from the expected pattern (all ones there), `not_finite` the
+  // differences v - v, which are +0 (no bits set) exactly for finite v and NaN otherwise.
+  const __m128d expect_ab = fh ? _mm_castsi128_pd(_mm_set_epi64x(-1, 0))   // y equal, x not
+                               : _mm_castsi128_pd(_mm_set_epi64x(0, -1));  // x equal, y not
+  const __m128d expect_bc =  // the next edge has the other axis
+      _mm_xor_pd(expect_ab, _mm_castsi128_pd(_mm_set1_epi64x(-1)));
+  __m128d mismatch = _mm_setzero_pd(), not_finite = _mm_setzero_pd();
   __m128d lo = _mm_set1_pd(a[0]), hi = lo;
-  const __m128d zero = _mm_setzero_pd();
-  for (; k + 5 < len; k += 4) {
-    const __m128d A = _mm_loadu_pd(a + k), B = _mm_loadu_pd(a + k + 2), C = _mm_loadu_pd(a + k + 4);
-    const int ab = _mm_movemask_pd(_mm_cmpeq_pd(A, B)), bc = _mm_movemask_pd(_mm_cmpeq_pd(B, C));
-    const int fa = _mm_movemask_pd(_mm_cmpeq_pd(_mm_sub_pd(A, A), zero));
-    const int fb = _mm_movemask_pd(_mm_cmpeq_pd(_mm_sub_pd(B, B), zero));
-    bad |= (ab ^ expect_ab) | (bc ^ expect_bc) | (fa ^ 3) | (fb ^ 3);
-    lo = _mm_min_pd(lo, _mm_min_pd(A, B));
-    hi = _mm_max_pd(hi, _mm_max_pd(A, B));
+  auto two_vertices = [&](const double* p, __m128d& lo_acc, __m128d& hi_acc) {
+    const __m128d A = _mm_loadu_pd(p), B = _mm_loadu_pd(p + 2), C = _mm_loadu_pd(p + 4);
+    mismatch = _mm_or_pd(mismatch, _mm_or_pd(_mm_xor_pd(_mm_cmpeq_pd(A, B), expect_ab),
+                                             _mm_xor_pd(_mm_cmpeq_pd(B, C), expect_bc)));
+    not_finite = _mm_or_pd(not_finite, _mm_or_pd(_mm_sub_pd(A, A), _mm_sub_pd(B, B)));
+    lo_acc = _mm_min_pd(lo_acc, _mm_min_pd(A, B));
+    hi_acc = _mm_max_pd(hi_acc, _mm_max_pd(A, B));
+  };
+  // Four vertices per step into two pairs of extremes: each min/max chain then waits for one
+  // comparison per four vertices, not per two.
+  __m128d lo2 = lo, hi2 = hi;
+  for (; k + 9 < len; k += 8) {
+    two_vertices(a + k, lo, hi);
+    two_vertices(a + k + 4, lo2, hi2);
   }
+  for (; k + 5 < len; k += 4) two_vertices(a + k, lo, hi);
+  lo = _mm_min_pd(lo, lo2);
+  hi = _mm_max_pd(hi, hi2);
   double min_x = _mm_cvtsd_f64(lo), max_x = _mm_cvtsd_f64(hi);  // lane 0 holds the x values
-  bool ok = bad == 0;
+  const __m128i finite_bits = _mm_castpd_si128(not_finite);
+  bool ok = _mm_movemask_pd(mismatch) == 0 &&
+            _mm_movemask_epi8(_mm_cmpeq_epi8(finite_bits, _mm_setzero_si128())) == 0xFFFF;
 #else
   bool ok = true;
   double min_x = a[0], max_x = a[0];

@@ -70,8 +70,8 @@ inline bound_pair select(bound_mask c, bound_pair a, bound_pair b) {
   return {c.u ? a.u : b.u, c.l ? a.l : b.l};
 }
 inline double select(bound_mask c, double a, double b) { return c.u ? a : b; }
-inline bound_mask operator&(bound_mask a, bound_mask b) { return {a.u & b.u, a.l & b.l}; }
-inline bound_mask either(bound_mask a) { return {a.u | a.l, a.u | a.l}; }
+inline bound_mask operator&(bound_mask a, bound_mask b) { return {a.u && b.u, a.l && b.l}; }
+inline bound_mask either(bound_mask a) { return {a.u || a.l, a.u || a.l}; }
 inline bound_pair swapped(bound_pair a) { return {a.l, a.u}; }
 inline bound_pair combined(bound_pair up_from, bound_pair low_from) {
   return {up_from.u, low_from.l};

@@ -16,6 +16,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace orthowatch::detail {
 
@@ -34,6 +37,9 @@ class exact_sum {
   // exactly (the sum is never -0) and is skipped, so an orthogonal segment costs one step.
   template <class Point>
   void add_polyline(const Point* p, std::size_t n) {
+#if defined(__SSE2__)
+    if (fast_ && add_polyline_exact_in_pairs(p, n)) return;
+#endif
     std::size_t i = 1;
     bool x_added = false;  // when the fast sum stops: segment i's x part is already in
     if (fast_) {
@@ -55,6 +61,42 @@ class exact_sum {
       x_added = false;
     }
   }
+
+#if defined(__SSE2__)
+  // The common case of add_polyline without a branch per step: lane 0 sums |dx|, lane 1 |dy|,
+  // and the rounding error of every addition is OR-ed into one register (an exact addition's
+  // error is +0, no bits set; an overflow's is NaN). If anything rounded, nothing is added and
+  // the caller takes the step-by-step path. Either way the sum is the exact length: the order of
+  // exact additions does not matter.
+  template <class Point>
+  bool add_polyline_exact_in_pairs(const Point* p, std::size_t n) {
+    const __m128d sign = _mm_set1_pd(-0.0);
+    __m128d sum = _mm_setzero_pd(), errors = _mm_setzero_pd();
+    __m128d a = _mm_set_pd(p[0].y, p[0].x);
+    for (std::size_t i = 1; i < n; ++i) {
+      const __m128d b = _mm_set_pd(p[i].y, p[i].x);
+      const __m128d diff = _mm_sub_pd(b, a), d = _mm_andnot_pd(sign, diff);  // |b - a|
+      const __m128d s = _mm_add_pd(sum, d);
+      errors = _mm_or_pd(errors, _mm_or_pd(rounding_errors(b, _mm_xor_pd(a, sign), diff),
+                                           rounding_errors(sum, d, s)));
+      sum = s;
+      a = b;
+    }
+    const double sx = _mm_cvtsd_f64(sum), sy = _mm_cvtsd_f64(_mm_unpackhi_pd(sum, sum));
+    const double length = sx + sy, total = sum_ + length;
+    const bool exact = _mm_movemask_epi8(_mm_cmpeq_epi8(_mm_castpd_si128(errors),
+                                                        _mm_setzero_si128())) == 0xFFFF &&
+                       rounding_error(sx, sy, length) == 0.0 &&
+                       rounding_error(sum_, length, total) == 0.0;
+    if (exact) sum_ = total;
+    return exact;
+  }
+  // rounding_error per lane.
+  static __m128d rounding_errors(__m128d a, __m128d b, __m128d s) {
+    const __m128d bv = _mm_sub_pd(s, a), av = _mm_sub_pd(s, bv);
+    return _mm_add_pd(_mm_sub_pd(a, av), _mm_sub_pd(b, bv));
+  }
+#endif
 
   // Adds (negate: subtracts) another sum.
   void add_sum(const exact_sum& other, bool negate) {

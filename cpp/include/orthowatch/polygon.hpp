@@ -184,7 +184,8 @@ inline clean_scan scan_clean_ring(const double* a, std::size_t n) {
     hi_acc = _mm_max_pd(hi_acc, _mm_max_pd(A, B));
   };
   // Four vertices per step into two pairs of extremes: each min/max chain then waits for one
-  // comparison per four vertices, not per two.
+  // comparison per four vertices, not per two. (Which of -0 and +0 an extreme keeps depends on
+  // the order; the extremes are only ever compared, never reported.)
   __m128d lo2 = lo, hi2 = hi;
   for (; k + 9 < len; k += 8) {
     two_vertices(a + k, lo, hi);

@@ -16,6 +16,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace orthowatch::detail {
 
@@ -23,19 +26,77 @@ class exact_sum {
  public:
   // Adds |b - a| exactly.
   void add_distance(double a, double b) {
-    const double hi = a <= b ? b : a, lo = a <= b ? a : b;
+    if (fast_ && fast_step(sum_, a, b)) return;
+    go_exact();
+    add_exact(a, b);
+  }
+
+  // Adds the length of the polyline p[0], ..., p[n - 1] (|dx| + |dy| per segment), as
+  // add_distance would. While the sum is fast it is kept in a local: as a member, every step
+  // would wait for the previous step's store to reload. A coordinate that does not change adds 0
+  // exactly (the sum is never -0) and is skipped, so an orthogonal segment costs one step.
+  template <class Point>
+  void add_polyline(const Point* p, std::size_t n) {
+#if defined(__SSE2__)
+    if (fast_ && add_polyline_exact_in_pairs(p, n)) return;
+#endif
+    std::size_t i = 1;
+    bool x_added = false;  // when the fast sum stops: segment i's x part is already in
     if (fast_) {
-      const double d = hi - lo, s = sum_ + d;
-      // Both steps exact (a NaN error from an overflow also fails the test).
-      if (rounding_error(hi, -lo, d) == 0.0 && rounding_error(sum_, d, s) == 0.0) {
-        sum_ = s;
-        return;
+      double sum = sum_;
+      for (; i < n; ++i) {
+        if (p[i - 1].x != p[i].x && !fast_step(sum, p[i - 1].x, p[i].x)) break;
+        if (p[i - 1].y != p[i].y && !fast_step(sum, p[i - 1].y, p[i].y)) {
+          x_added = true;
+          break;
+        }
       }
+      sum_ = sum;
+      if (i >= n) return;
       go_exact();
     }
-    add(hi, false);
-    add(lo, true);
+    for (; i < n; ++i) {
+      if (!x_added) add_exact(p[i - 1].x, p[i].x);
+      add_exact(p[i - 1].y, p[i].y);
+      x_added = false;
+    }
   }
+
+#if defined(__SSE2__)
+  // The common case of add_polyline without a branch per step: lane 0 sums |dx|, lane 1 |dy|,
+  // and the rounding error of every addition is OR-ed into one register (an exact addition's
+  // error is +0, no bits set; an overflow's is NaN). If anything rounded, nothing is added and
+  // the caller takes the step-by-step path. Either way the sum is the exact length: the order of
+  // exact additions does not matter.
+  template <class Point>
+  bool add_polyline_exact_in_pairs(const Point* p, std::size_t n) {
+    const __m128d sign = _mm_set1_pd(-0.0);
+    __m128d sum = _mm_setzero_pd(), errors = _mm_setzero_pd();
+    __m128d a = _mm_set_pd(p[0].y, p[0].x);
+    for (std::size_t i = 1; i < n; ++i) {
+      const __m128d b = _mm_set_pd(p[i].y, p[i].x);
+      const __m128d diff = _mm_sub_pd(b, a), d = _mm_andnot_pd(sign, diff);  // |b - a|
+      const __m128d s = _mm_add_pd(sum, d);
+      errors = _mm_or_pd(errors, _mm_or_pd(rounding_errors(b, _mm_xor_pd(a, sign), diff),
+                                           rounding_errors(sum, d, s)));
+      sum = s;
+      a = b;
+    }
+    const double sx = _mm_cvtsd_f64(sum), sy = _mm_cvtsd_f64(_mm_unpackhi_pd(sum, sum));
+    const double length = sx + sy, total = sum_ + length;
+    const bool exact = _mm_movemask_epi8(_mm_cmpeq_epi8(_mm_castpd_si128(errors),
+                                                        _mm_setzero_si128())) == 0xFFFF &&
+                       rounding_error(sx, sy, length) == 0.0 &&
+                       rounding_error(sum_, length, total) == 0.0;
+    if (exact) sum_ = total;
+    return exact;
+  }
+  // rounding_error per lane.
+  static __m128d rounding_errors(__m128d a, __m128d b, __m128d s) {
+    const __m128d bv = _mm_sub_pd(s, a), av = _mm_sub_pd(s, bv);
+    return _mm_add_pd(_mm_sub_pd(a, av), _mm_sub_pd(b, bv));
+  }
+#endif
 
   // Adds (negate: subtracts) another sum.
   void add_sum(const exact_sum& other, bool negate) {
@@ -84,6 +145,21 @@ class exact_sum {
  private:
   static constexpr std::size_t limbs = 36;
   static constexpr int unit_exponent = -1074;  // the exact form counts units of 2^-1074
+
+  // Adds |b - a| to the fast sum `sum` if both steps are exact; else leaves it and says false.
+  static bool fast_step(double& sum, double a, double b) {
+    // Rounding is symmetric, so |b - a| is exact iff b - a is, and then it is max - min: no
+    // comparison of a and b (along a route their order is close to random).
+    const double diff = b - a, d = std::fabs(diff), s = sum + d;
+    // Both steps exact (a NaN error from an overflow also fails the test).
+    if (rounding_error(b, -a, diff) != 0.0 || rounding_error(sum, d, s) != 0.0) return false;
+    sum = s;
+    return true;
+  }
+  void add_exact(double a, double b) {  // exact form only
+    add(a <= b ? b : a, false);
+    add(a <= b ? a : b, true);
+  }
 
   // Knuth's TwoSum: the rounding error of s = fl(a + b); 0 iff the addition was exact.
   static double rounding_error(double a, double b, double s) {

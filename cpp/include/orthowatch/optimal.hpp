@@ -26,11 +26,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <string>
 #include <vector>
 
 #include "detail/exact_sum.hpp"
-#include "errors.hpp"
 #include "route.hpp"
 #include "slabs.hpp"
 

@@ -120,8 +120,9 @@ def test_optimal_refuses_what_is_not_proved(options):
 
 
 def test_optimal_refuses_large_and_non_monotone_polygons():
-    with pytest.raises(orthowatch.InvalidArgumentError, match="10000 vertices"):
-        orthowatch.solve(orthowatch.generate(10002, seed=1), algorithm="optimal")
+    # the limit is checked before anything else, so untouched zero pages suffice
+    with pytest.raises(orthowatch.InvalidArgumentError, match="10000000 vertices"):
+        orthowatch.solve(np.zeros((10**7 + 2, 2)), algorithm="optimal")
     spiral = orthowatch.generate(40, kind="spiral", seed=2)
     with pytest.raises(orthowatch.NotMonotoneError, match="nor is it y-monotone"):
         orthowatch.solve(spiral, algorithm="optimal")

@@ -16,10 +16,10 @@ n >= 10^5; ns/vertex flat within 2x from 10^4 to 10^7.
 ``python -m orthowatch.bench --path`` prints the solve time on snakes (path polygons that are not
 x-monotone, ``generate(kind="snake")``) for n = 10^3 ... 10^6.
 
-``python -m orthowatch.bench --optimal [--count C]`` prints, for n = 10^2, 10^3, 10^4 and C generated
-polygons each ("rect", no start), how often the paper's route has more bends than
-``algorithm="optimal"`` (and how many more), how often it has as many bends but is longer (and
-the mean relative excess), and both C++ times.
+``python -m orthowatch.bench --optimal [--count C]`` prints, for n = 10^2 ... 10^6 and C generated
+polygons each (C / 5 from 10^5; "rect", no start), how often the paper's route has more bends
+than ``algorithm="optimal"`` (and how many more), how often it has as many bends but is longer
+(and the mean relative excess), and both C++ times with the optimum's time per vertex.
 
 ``python -m orthowatch.bench --verify`` prints instead, for n = 10^2 ... 10^5, the time of
 ``orthowatch.verify`` (exact, CGAL) on the paper's route under both models (target: <= 2 s at
@@ -144,7 +144,7 @@ def path_table(sizes: List[int], repeat: int) -> None:
                       f"{auto_s * 1e3:>9.3f} {auto_runs[0][3]:>10}", flush=True)
 
 
-OPTIMAL_SIZES = [100, 1000, 10000]
+OPTIMAL_SIZES = [100, 1000, 10000, 100000, 1000000]
 
 
 def _exact_length(points: np.ndarray) -> Fraction:
@@ -158,11 +158,14 @@ def optimal_table(sizes: List[int], count: int) -> None:
     from ._generate import generate
 
     print(f"orthowatch.bench --optimal: visibility=rect, no start; {count} generate(n) polygons "
-          "per size; extra = paper - optimum; C++ core time (mean)")
-    print(f"{'n':>7} {'paper more bends':>17} {'extra bends: 1/2/3+':>20} "
+          "per size (a fifth of that from 10^5 vertices); extra = paper - optimum; C++ core "
+          "time (mean)")
+    print(f"{'n':>8} {'paper more bends':>17} {'extra bends: 1/2/3+':>20} "
           f"{'same bends, longer':>19} {'mean excess length':>19} {'optimal ms':>11} "
-          f"{'paper ms':>9}")
+          f"{'ns/vertex':>10} {'paper ms':>9}")
+    full_count = count
     for n in sizes:
+        count = full_count if n < 10**5 else max(3, full_count // 5)
         more = longer = 0
         extra = [0, 0, 0]
         excess: List[float] = []
@@ -181,15 +184,15 @@ def optimal_table(sizes: List[int], count: int) -> None:
                 if lp > lo:
                     longer += 1
                     excess.append(float((lp - lo) / lo))
-        mean_excess = f"{100 * sum(excess) / len(excess):.2f} %" if excess else "-"
-        print(f"{n:>7d} {more:>10d} of {count:<4d} {'/'.join(map(str, extra)):>20} "
+        mean_excess = f"{100 * sum(excess) / len(excess):.3g} %" if excess else "-"
+        print(f"{n:>8d} {more:>10d} of {count:<4d} {'/'.join(map(str, extra)):>20} "
               f"{longer:>12d} of {count:<4d} {mean_excess:>19} {t_opt / count * 1e3:>11.3f} "
-              f"{t_paper / count * 1e3:>9.3f}", flush=True)
+              f"{t_opt / count / n * 1e9:>10.1f} {t_paper / count * 1e3:>9.3f}", flush=True)
 
 
 def main(argv: List[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m orthowatch.bench")
-    parser.add_argument("--sizes", type=int, nargs="+", default=DEFAULT_SIZES)
+    parser.add_argument("--sizes", type=int, nargs="+", default=None)
     parser.add_argument("--repeat", type=int, default=7)
     parser.add_argument("--visibility", choices=("rect", "axis"), default="rect")
     parser.add_argument("--verify", action="store_true", help="benchmark orthowatch.verify")
@@ -200,20 +203,20 @@ def main(argv: List[str] | None = None) -> int:
     parser.add_argument("--one", type=int, help=argparse.SUPPRESS)  # child process mode
     args = parser.parse_args(argv)
     if args.optimal:
-        optimal_table(args.sizes if args.sizes != DEFAULT_SIZES else OPTIMAL_SIZES, args.count)
+        optimal_table(args.sizes or OPTIMAL_SIZES, args.count)
         return 0
     if args.verify:
-        verify_table(args.sizes if args.sizes != DEFAULT_SIZES else VERIFY_SIZES)
+        verify_table(args.sizes or VERIFY_SIZES)
         return 0
     if args.path:
-        path_table(args.sizes if args.sizes != DEFAULT_SIZES else PATH_SIZES, args.repeat)
+        path_table(args.sizes or PATH_SIZES, args.repeat)
         return 0
     if args.one is not None:
         print(json.dumps(measure_one(args.one, args.repeat, args.visibility)))
         return 0
     print(f"orthowatch.bench: algorithm=paper visibility={args.visibility}, min of repeats")
     print(HEADER)
-    for n in args.sizes:
+    for n in args.sizes or DEFAULT_SIZES:
         cmd = [sys.executable, "-m", "orthowatch.bench", "--one", str(n), "--repeat",
                str(args.repeat), "--visibility", args.visibility]
         out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout

@@ -16,26 +16,34 @@
 // columns costs two bends (H V H), between a virtual and a real column one (the route starts or
 // ends with a vertical segment), and |z_c - z_{c+1}| of length. A left-to-right dynamic
 // programme over the polygon's y-values (optimal heights are among them: the interval ends)
-// keeps, per height, the best (bends, exact length); a height change comes from the cheapest
-// height of the previous column's lowest bend count, found for all heights by one upward and one
-// downward sweep. Time O(k h) and memory O(k h) bytes of back pointers for k columns and h
-// distinct y-values, so the mode is limited to optimal_vertex_limit vertices.
+// keeps, per height, the best (bends, exact length); a height change comes from the previous
+// column's lowest bend count, from the nearest height of the best run there. The heights of a
+// column are kept as runs on which the length is one line (window_staircase below), so a column
+// costs O(r^2 log h) exact comparisons for r runs and h distinct y-values. r is a handful on
+// every polygon measured (at most 11), but no bound on it is proved yet, hence
+// optimal_run_limit.
 #pragma once
 
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "detail/exact_sum.hpp"
+#include "errors.hpp"
 #include "route.hpp"
 #include "slabs.hpp"
 
 namespace orthowatch {
 
-// Larger polygons get invalid_argument_error: the programme is quadratic.
-inline constexpr std::size_t optimal_vertex_limit = 10000;
+// Larger polygons get invalid_argument_error (the benchmark's largest size).
+inline constexpr std::size_t optimal_vertex_limit = 10000000;
+
+// A column whose heights fall into more runs than this gets invalid_argument_error instead of an
+// unbounded running time: no bound on the runs is proved, and the most ever measured is 11.
+inline constexpr std::size_t optimal_run_limit = 64;
 
 namespace detail {
 
@@ -63,20 +71,46 @@ inline route vertical_between_ends(const slabs& s, double x) {
   return route{{point{x, lo0 > lo1 ? lo0 : lo1}}};
 }
 
-struct chain_cost {
-  int bends = std::numeric_limits<int>::max();  // max: unreachable
-  exact_sum length;
-  bool reachable() const { return bends != std::numeric_limits<int>::max(); }
+// A run of the chain programme: the heights first..last (indices into the sorted heights) of one
+// column that share a bend count and whose lengths lie on one line, and how they were reached:
+// kept from the same height of the previous column, or moved there from the nearest height of
+// the previous column's run `source`. Lengths are sums of constants and distances |y - y'|, so
+// every line has slope -1, 0 or +1.
+struct run_shape {
+  std::uint32_t first, last;
+  bool moved;
+  std::uint32_t source;
 };
 
-// (bends, length) lexicographic order, lengths compared exactly.
-inline bool cheaper(const chain_cost& a, const chain_cost& b) {
+struct chain_run {
+  run_shape shape;
+  int bends;
+  exact_sum length;  // at heights[first]
+  int slope;         // length(y) = length + slope * (y - heights[first])
+};
+
+// One height's best way in: (bends, exact length), its provenance and the slope of its line.
+struct chain_candidate {
+  int bends;
+  exact_sum length;
+  bool moved;
+  std::uint32_t source;
+  int slope;
+};
+
+inline bool cheaper(const chain_candidate& a, const chain_candidate& b) {
   if (a.bends != b.bends) return a.bends < b.bends;
   return compare(a.length, b.length) < 0;
 }
 
+inline bool same_provenance(const chain_candidate& a, const chain_candidate& b) {
+  return a.moved == b.moved && (!a.moved || a.source == b.source);
+}
+
 // The staircase programme between the windows (see the file comment). Columns of the chain:
-// 0 = {I_first}, 1..k = slabs first..first+k-1, k + 1 = {I_last}.
+// 0 = {I_first}, 1..k = slabs first..first+k-1, k + 1 = {I_last}. Each column is a short list of
+// runs (a handful on every polygon measured: tests/chain_structure.py), so a column costs a few
+// exact comparisons per run plus a bisection where two candidates trade places.
 class window_staircase {
  public:
   window_staircase(const slabs& s, std::size_t first, std::size_t count)
@@ -90,25 +124,35 @@ class window_staircase {
   }
 
   route solve() {
-    const std::size_t h = heights_.size(), columns = count_ + 2;
-    from_.assign(columns * h, keep);
-    std::vector<chain_cost> cost(h), next(h);
-    for (std::size_t j = 0; j < h; ++j)
-      if (allowed(0, j)) cost[j].bends = 0;
+    const std::size_t columns = count_ + 2;
+    std::vector<chain_run> runs{first_column()};
+    record(runs);
     for (std::size_t c = 1; c < columns; ++c) {
       const int step_bends = (c == 1 || c + 1 == columns) ? 1 : 2;
-      step(c, step_bends, cost, next);
-      cost.swap(next);
+      runs = step(c, step_bends, runs);
+      if (runs.size() > optimal_run_limit)
+        throw invalid_argument_error(
+            "algorithm 'optimal' stopped: the heights of column " + std::to_string(c) +
+            " fall into " + std::to_string(runs.size()) + " runs, more than the " +
+            std::to_string(optimal_run_limit) +
+            " it allows (never seen before; please report this polygon)");
+      record(runs);
     }
-    std::size_t end = h;
-    for (std::size_t j = 0; j < h; ++j)
-      if (cost[j].reachable() && (end == h || cheaper(cost[j], cost[end]))) end = j;
+    // Lengths are linear on a run, so the best height of the last column is a run's end.
+    std::uint32_t end = runs.front().shape.first;
+    chain_candidate best = kept(runs.front(), end);
+    for (const chain_run& r : runs)
+      for (std::uint32_t i : {r.shape.first, r.shape.last}) {
+        const chain_candidate c = kept(r, i);
+        if (cheaper(c, best)) {
+          best = c;
+          end = i;
+        }
+      }
     return trace(end);
   }
 
  private:
-  static constexpr std::uint32_t keep = std::numeric_limits<std::uint32_t>::max();
-
   double lo(std::size_t c) const {
     if (c == 0) return s_.lo.front();
     if (c == count_ + 1) return s_.lo.back();
@@ -119,79 +163,134 @@ class window_staircase {
     if (c == count_ + 1) return s_.hi.back();
     return s_.hi[first_ + c - 1];
   }
-  bool allowed(std::size_t c, std::size_t j) const {
-    return lo(c) <= heights_[j] && heights_[j] <= hi(c);
+  // The indices of the heights in column c's interval (its ends are heights, so it is nonempty).
+  std::uint32_t lowest_index(std::size_t c) const {
+    return static_cast<std::uint32_t>(
+        std::lower_bound(heights_.begin(), heights_.end(), lo(c)) - heights_.begin());
+  }
+  std::uint32_t highest_index(std::size_t c) const {
+    return static_cast<std::uint32_t>(
+        std::upper_bound(heights_.begin(), heights_.end(), hi(c)) - heights_.begin() - 1);
   }
 
-  // Column c from column c - 1: keep the height, or change it (step_bends more) coming from the
-  // cheapest height of the previous column's lowest bend count.
-  void step(std::size_t c, int step_bends, const std::vector<chain_cost>& prev,
-            std::vector<chain_cost>& cur) {
-    const std::size_t h = heights_.size();
-    int lowest = std::numeric_limits<int>::max();
-    for (const chain_cost& p : prev) lowest = p.bends < lowest ? p.bends : lowest;
-    // Column c - 1 always has a reachable height: every column can be entered by a change.
-    const std::vector<std::uint32_t> up = best_sources(prev, lowest, true);
-    const std::vector<std::uint32_t> down = best_sources(prev, lowest, false);
-    for (std::size_t j = 0; j < h; ++j) {
-      cur[j] = chain_cost{};
-      std::uint32_t& from = from_[c * h + j];
-      from = keep;
-      if (!allowed(c, j)) continue;
-      if (prev[j].reachable()) cur[j] = prev[j];  // keep the height (allowed in both columns)
-      const std::uint32_t src = closer_source(prev, up[j], down[j], j);
-      if (src == keep) continue;
-      chain_cost moved{lowest + step_bends, prev[src].length};
-      moved.length.add_distance(heights_[src], heights_[j]);
-      if (cheaper(moved, cur[j])) {
-        cur[j] = moved;
-        from = src;
-      }
+  chain_run first_column() const {
+    return chain_run{{lowest_index(0), highest_index(0), false, 0}, 0, exact_sum{}, 0};
+  }
+
+  // run.length + slope * (heights[i] - heights[first]), exactly.
+  exact_sum length_at(const chain_run& r, std::uint32_t i) const {
+    exact_sum out = r.length;
+    if (r.slope == 0 || i == r.shape.first) return out;
+    exact_sum d;
+    d.add_distance(heights_[r.shape.first], heights_[i]);
+    const bool up = heights_[i] > heights_[r.shape.first];
+    out.add_sum(d, (r.slope > 0) != up);  // the line rises towards i: add, else subtract
+    return out;
+  }
+
+  chain_candidate kept(const chain_run& r, std::uint32_t i) const {
+    return {r.bends, length_at(r, i), false, 0, r.slope};
+  }
+
+  // From the nearest height of source run r: its length there plus the distance.
+  chain_candidate moved(const std::vector<chain_run>& prev, std::uint32_t source,
+                        std::uint32_t i, int bends) const {
+    const chain_run& r = prev[source];
+    const std::uint32_t j = i < r.shape.first ? r.shape.first : i > r.shape.last ? r.shape.last : i;
+    exact_sum length = length_at(r, j);
+    length.add_distance(heights_[j], heights_[i]);
+    const int slope = i < r.shape.first ? -1 : i > r.shape.last ? 1 : r.slope;
+    return {bends, std::move(length), true, source, slope};
+  }
+
+  // Height i of the next column: kept from `keep` (if i is in a previous run) or moved from the
+  // best run of the lowest bend count. Ties keep, then take the earlier source.
+  chain_candidate best_at(const std::vector<chain_run>& prev, const chain_run* keep,
+                          const std::vector<std::uint32_t>& sources, int moved_bends,
+                          std::uint32_t i) const {
+    chain_candidate best = moved(prev, sources.front(), i, moved_bends);
+    for (std::size_t k = 1; k < sources.size(); ++k) {
+      chain_candidate c = moved(prev, sources[k], i, moved_bends);
+      if (cheaper(c, best)) best = std::move(c);
     }
-  }
-
-  // For every height j, the source height at the lowest bend count on one side of j (below when
-  // `upward`, above otherwise) minimising length + distance to j, by one sweep.
-  std::vector<std::uint32_t> best_sources(const std::vector<chain_cost>& prev, int lowest,
-                                          bool upward) const {
-    const std::size_t h = heights_.size();
-    std::vector<std::uint32_t> best(h, keep);
-    std::uint32_t current = keep;
-    for (std::size_t step = 0; step < h; ++step) {
-      const std::size_t j = upward ? step : h - 1 - step;
-      if (prev[j].bends == lowest && (current == keep || !via_is_cheaper(prev, current, j)))
-        current = static_cast<std::uint32_t>(j);
-      best[j] = current;
+    if (keep) {
+      chain_candidate c = kept(*keep, i);
+      if (!cheaper(best, c)) best = std::move(c);
     }
     return best;
   }
 
-  // Is going from `via` to j's height no longer than starting at j? (length(via) + |via - j|
-  // <= length(j); comparing at j orders the candidates for every height beyond j as well.)
-  bool via_is_cheaper(const std::vector<chain_cost>& prev, std::uint32_t via,
-                      std::size_t j) const {
-    exact_sum through = prev[via].length;
-    through.add_distance(heights_[via], heights_[j]);
-    return compare(through, prev[j].length) < 0;
+  std::vector<chain_run> step(std::size_t c, int step_bends, const std::vector<chain_run>& prev) {
+    int lowest = std::numeric_limits<int>::max();
+    for (const chain_run& r : prev) lowest = r.bends < lowest ? r.bends : lowest;
+    std::vector<std::uint32_t> sources;
+    for (std::uint32_t k = 0; k < prev.size(); ++k)
+      if (prev[k].bends == lowest) sources.push_back(k);
+    const std::uint32_t lo_i = lowest_index(c), hi_i = highest_index(c);
+    // Within a segment between these cuts every candidate is one line: the kept run does not
+    // change, nor does any height's side of any source run.
+    std::vector<std::uint32_t> cuts{lo_i, hi_i + 1};
+    for (const chain_run& r : prev)
+      for (std::uint32_t e : {r.shape.first, r.shape.last + 1})
+        if (lo_i < e && e <= hi_i) cuts.push_back(e);
+    std::sort(cuts.begin(), cuts.end());
+    cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+    std::vector<chain_run> out;
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+      const std::uint32_t a = cuts[k], b = cuts[k + 1] - 1;
+      const chain_run* keep = nullptr;
+      for (const chain_run& r : prev)
+        if (r.shape.first <= a && b <= r.shape.last) keep = &r;
+      const int moved_bends = lowest + step_bends;
+      // Lines cross at most once each, so every candidate wins on one interval of the segment.
+      for (std::uint32_t i = a; i <= b;) {
+        chain_candidate here = best_at(prev, keep, sources, moved_bends, i);
+        std::uint32_t last = i, high = b;
+        while (last < high) {
+          const std::uint32_t mid = last + (high - last + 1) / 2;
+          if (same_provenance(best_at(prev, keep, sources, moved_bends, mid), here)) last = mid;
+          else high = mid - 1;
+        }
+        append(out, i, last, std::move(here));
+        i = last + 1;
+      }
+    }
+    return out;
   }
 
-  std::uint32_t closer_source(const std::vector<chain_cost>& prev, std::uint32_t a,
-                              std::uint32_t b, std::size_t j) const {
-    if (a == keep) return b;
-    if (b == keep) return a;
-    exact_sum da = prev[a].length, db = prev[b].length;
-    da.add_distance(heights_[a], heights_[j]);
-    db.add_distance(heights_[b], heights_[j]);
-    return compare(db, da) < 0 ? b : a;
+  // Adds heights first..last with one line, joining the previous run when it continues it.
+  void append(std::vector<chain_run>& out, std::uint32_t first, std::uint32_t last,
+              chain_candidate c) const {
+    if (!out.empty()) {
+      chain_run& p = out.back();
+      if (p.shape.last + 1 == first && p.bends == c.bends && p.shape.moved == c.moved &&
+          (!c.moved || p.shape.source == c.source) && (p.slope == c.slope) &&
+          compare(length_at(p, first), c.length) == 0) {
+        p.shape.last = last;
+        return;
+      }
+    }
+    out.push_back(chain_run{{first, last, c.moved, c.source}, c.bends, std::move(c.length), c.slope});
   }
 
-  route trace(std::size_t end) const {
-    const std::size_t h = heights_.size(), columns = count_ + 2;
-    std::vector<std::size_t> z(columns);
+  void record(const std::vector<chain_run>& runs) {
+    offsets_.push_back(shapes_.size());
+    for (const chain_run& r : runs) shapes_.push_back(r.shape);
+  }
+
+  route trace(std::uint32_t end) const {
+    const std::size_t columns = count_ + 2;
+    std::vector<std::uint32_t> z(columns);
     z[columns - 1] = end;
     for (std::size_t c = columns - 1; c > 0; --c) {
-      const std::uint32_t from = from_[c * h + z[c]];
-      z[c - 1] = from == keep ? z[c] : from;
+      const run_shape& r = shape_holding(c, z[c]);
+      const std::uint32_t i = z[c];
+      if (!r.moved) {
+        z[c - 1] = i;
+        continue;
+      }
+      const run_shape& src = shapes_[offsets_[c - 1] + r.source];
+      z[c - 1] = i < src.first ? src.first : i > src.last ? src.last : i;
     }
     std::vector<point> pts{{s_.x[first_], heights_[z[0]]}};
     for (std::size_t c = 1; c + 1 < columns; ++c) {
@@ -204,10 +303,18 @@ class window_staircase {
     return normalised_route(std::move(pts));
   }
 
+  const run_shape& shape_holding(std::size_t c, std::uint32_t i) const {
+    const std::size_t end = c + 1 < offsets_.size() ? offsets_[c + 1] : shapes_.size();
+    std::size_t k = offsets_[c];
+    while (k + 1 < end && shapes_[k].last < i) ++k;  // runs are sorted and cover the column
+    return shapes_[k];
+  }
+
   const slabs& s_;
   std::size_t first_, count_;
   std::vector<double> heights_;
-  std::vector<std::uint32_t> from_;  // per (column, height): keep, or the height it came from
+  std::vector<run_shape> shapes_;     // every column's runs, for the trace back
+  std::vector<std::size_t> offsets_;  // where each column's runs start in shapes_
 };
 
 }  // namespace detail

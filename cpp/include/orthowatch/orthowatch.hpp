@@ -198,7 +198,7 @@ inline void check_optimal_applies(std::size_t n, const solve_options& options) {
   if (n > optimal_vertex_limit)
     throw invalid_argument_error("algorithm 'optimal' is limited to " +
                                  std::to_string(optimal_vertex_limit) + " vertices (got " +
-                                 std::to_string(n) + "); its programme is quadratic");
+                                 std::to_string(n) + ")");
 }
 
 inline route optimal_in_y_frame(const double* xy, std::size_t n) {

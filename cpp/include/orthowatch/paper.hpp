@@ -18,10 +18,12 @@ namespace orthowatch {
 namespace detail {
 
 // A balanced sub-polygon: consecutive slabs whose closed intervals share the corridor [low, high].
+// The heights are in the lane order of a bound_pair (upper first), so that the scan stores its
+// corridor register as it is.
 struct balanced_group {
   double x_start, x_end;  // X_g^start, X_g^end
-  double low;             // m_g, the highest lower edge
   double high;            // M_g, the lowest upper edge
+  double low;             // m_g, the highest lower edge
 };
 
 // The groups found by the scan, in the scan's own buffer (no copy: on large inputs every fresh
@@ -53,23 +55,25 @@ struct paper_scan_state {
   bool started = false, left_cut_found = false;
   double left_cut = 0, right_cut = 0;
 
-  balanced_group current() const { return {x_start, x_end, corridor.low(), corridor.up()}; }
+  balanced_group current() const { return {x_start, x_end, corridor.up(), corridor.low()}; }
 
-  void operator()(double x_left, double x_right, double lo, double hi) {
-    const bound_pair slab = bound_pair::of(hi, lo);
+  // A slab [x_left, x_right] x [lo, hi] given as slab = (hi, lo).
+  void operator()(double x_left, double x_right, bound_pair slab) {
     if (!started) {
       start(x_left, x_right, slab);
       return;
     }
+    const bound_pair prev_hi_lo = combined(prev, slab), hi_prev_lo = combined(slab, prev);
     // Left cut: the first slab t with hi_t >= hi_{t+1} or lo_t <= lo_{t+1} (its upper edge a local
-    // maximum or its lower edge a local minimum); a = x_{t+1}, the left end of this slab.
-    if (!left_cut_found && ((prev.up() >= hi) | (prev.low() <= lo))) {
+    // maximum or its lower edge a local minimum); a = x_{t+1}, the left end of this slab. Per
+    // lane: hi <= prev_hi, prev_lo <= lo.
+    if (!left_cut_found && (hi_prev_lo <= prev_hi_lo).bits() != 0) {
       left_cut_found = true;
       left_cut = x_left;
     }
     // Right cut: the last slab t with hi_t >= hi_{t-1} or lo_t <= lo_{t-1}; b = x_t. Per lane:
     // prev_hi <= hi, lo <= prev_lo.
-    right_cut = select(either(combined(prev, slab) <= combined(slab, prev)), x_left, right_cut);
+    right_cut = select(either(prev_hi_lo <= hi_prev_lo), x_left, right_cut);
     // Algorithm 1, line 3 read as intended: a slab whose closed interval misses the corridor
     // starts a new group. Per lane: hi < low, high < lo.
     const bound_pair flipped = swapped(corridor);  // (low, high)
@@ -103,7 +107,7 @@ class paper_scan {
       : slots_(new balanced_group[max_slabs + 1]), state_{slots_.get()} {}
 
   void operator()(double x_left, double x_right, double lo, double hi) {
-    state_(x_left, x_right, lo, hi);
+    state_(x_left, x_right, bound_pair::of(hi, lo));
   }
   // All slabs of a ring, validating it (see for_each_slab).
   void scan_ring(const ring& r) { state_ = walk_slabs(r, state_); }
@@ -121,31 +125,34 @@ class paper_scan {
   paper_scan_state state_;
 };
 
-// Algorithm 3: align heights minimising the total connector length.
-inline std::vector<double> align_heights(const group_table& g) {
+// Algorithm 3: the height of group i's align, minimising the total connector length.
+inline double align_height(const group_table& g, std::size_t i) {
   const std::size_t k = g.size();
-  std::vector<double> y(k);
-  if (k == 1) {
-    y[0] = g[0].high;  // the paper leaves k = 1 open; take the top of the corridor
-    return y;
-  }
-  y[0] = g[0].high < g[1].high ? g[0].high : g[0].low;
-  y[k - 1] = g[k - 1].high < g[k - 2].high ? g[k - 1].high : g[k - 1].low;
-  for (std::size_t i = 1; i + 1 < k; ++i) {  // peaks are close to random: no branches
-    const bool peak = (g[i - 1].high < g[i].high) & (g[i].high > g[i + 1].high);
-    y[i] = select_if(peak, g[i].low, g[i].high);
-  }
+  if (k == 1) return g[0].high;  // the paper leaves k = 1 open; take the top of the corridor
+  if (i == 0) return g[0].high < g[1].high ? g[0].high : g[0].low;
+  if (i == k - 1) return g[k - 1].high < g[k - 2].high ? g[k - 1].high : g[k - 1].low;
+  // A middle group: peaks are close to random, so no branch.
+  const bool peak = (g[i - 1].high < g[i].high) & (g[i].high > g[i + 1].high);
+  return select_if(peak, g[i].low, g[i].high);
+}
+
+// Algorithm 3 for all groups.
+inline std::vector<double> align_heights(const group_table& g) {
+  std::vector<double> y(g.size());
+  for (std::size_t i = 0; i < g.size(); ++i) y[i] = align_height(g, i);
   return y;
 }
 
 // The untrimmed path Pi and the arithmetic of positions along it.
 class align_path {
  public:
-  align_path(const group_table& groups, const std::vector<double>& y) : groups_(&groups) {
+  // The heights are found on the way (align_height), without a buffer of their own.
+  explicit align_path(const group_table& groups) : groups_(&groups) {
     pts_.reserve(2 * groups.size());  // not resize: zero-filling first would be a second pass
     for (std::size_t g = 0; g < groups.size(); ++g) {
-      pts_.push_back({groups[g].x_start, y[g]});
-      pts_.push_back({groups[g].x_end, y[g]});
+      const double y = align_height(groups, g);
+      pts_.push_back({groups[g].x_start, y});
+      pts_.push_back({groups[g].x_end, y});
     }
   }
 
@@ -275,7 +282,7 @@ inline route paper_route_from_scan(paper_scan& scan, visibility vis,
                                    const std::optional<point>& start) {
   double a, b;
   const group_table groups = scan.finish(a, b);
-  align_path pi(groups, align_heights(groups));
+  align_path pi(groups);
   const trimmed_stretch t = trim(pi, vis, a, b);
   if (start) return fixed_route(pi, t, *start);
   return normalised_route(std::move(pi).take(t.from, t.to));

@@ -160,7 +160,9 @@ template <class Position>
 // The merge of the two chains by x (see for_each_slab). Which chain steps next is data-dependent
 // and unpredictable, so both candidate steps are computed and selected without branches. The
 // visitor is held by value and returned: a small visitor then lives in registers for the whole
-// walk (through a reference, each of its stores to memory might alias its own state).
+// walk (through a reference, each of its stores to memory might alias its own state). It is
+// called as visit(x_left, x_right, heights) with the slab's (hi, lo) as one bound_pair, so that
+// a visitor working on pairs (paper_scan_state) takes the register as it is.
 template <class Up, class Low, class Visit>
 Visit merge_chains(const ring& r, Up up, Low low, Visit visit) {
   const double xmax = r.max_x();
@@ -172,7 +174,7 @@ Visit merge_chains(const ring& r, Up up, Low low, Visit visit) {
     const bound_pair other_x = swapped(p.x);
     const bound_pair nxs = min(p.x, other_x);  // both lanes equal to nx (up to the sign of 0)
     const double nx = nxs.up();                // ux < lx ? ux : lx
-    visit(x, nx, p.h.low(), p.h.up());
+    visit(x, nx, p.h);
     if (nx == xmax) break;
     // The chains whose vertical edge is at nx step (ux <= lx is ux == nx).
     const bound_mask step = p.x <= other_x;
@@ -197,16 +199,18 @@ Visit merge_chains(const ring& r, Up up, Low low, Visit visit) {
   return visit;
 }
 
-// for_each_slab's visitor, by reference (merge_chains copies what it is given).
+// for_each_slab's visitor, by reference (merge_chains copies what it is given), called with the
+// heights as two doubles.
 template <class Visit>
 struct visit_by_reference {
   Visit* visit;
-  void operator()(double x_left, double x_right, double lo, double hi) const {
-    (*visit)(x_left, x_right, lo, hi);
+  void operator()(double x_left, double x_right, bound_pair h) const {
+    (*visit)(x_left, x_right, h.low(), h.up());
   }
 };
 
-// for_each_slab with the visitor taken by value and returned (see merge_chains).
+// for_each_slab with the visitor taken by value and returned, called as visit(x_left, x_right,
+// (hi, lo)) (see merge_chains).
 template <class Visit>
 Visit walk_slabs(const ring& r, Visit visit) {
   const std::size_t n = r.size(), left = leftmost_edge(r);

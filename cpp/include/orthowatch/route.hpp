@@ -48,15 +48,34 @@ inline bool continues_straight(point a, point b, point c) {
 
 // Builds a route from an orthogonal point sequence: drops repeats and straight-through points.
 // Works in place (the kept points are compacted to the front), so no second buffer is needed.
+//
+// Most points turn: the edge into them has the other axis than the edge before. That case is
+// decided from the last kept point and the last edge's axis held in registers; any other point
+// (a repeat, a straight or diagonal step, fewer than two kept points) takes the general steps.
 inline route normalised_route(std::vector<point> pts) {
   point* const out = pts.data();  // size and data in locals: the loop stores through `out`
   const std::size_t n = pts.size();
   std::size_t kept = 0;
+  point last{};                 // out[kept - 1] while kept >= 2
+  bool last_horizontal = false;  // out[kept - 2].y == out[kept - 1].y while kept >= 2
   for (std::size_t i = 0; i < n; ++i) {
     const point p = out[i];
+    const bool same_x = last.x == p.x, same_y = last.y == p.y;
+    // Not a repeat, and the new edge's "horizontal" differs from the last edge's, so
+    // continues_straight is false: the general steps below would just keep p.
+    if ((kept >= 2) & !(same_x & same_y) & (same_y != last_horizontal)) {
+      out[kept++] = p;
+      last = p;
+      last_horizontal = same_y;
+      continue;
+    }
     if (kept > 0 && out[kept - 1] == p) continue;
     while (kept >= 2 && continues_straight(out[kept - 2], out[kept - 1], p)) --kept;
     out[kept++] = p;
+    if (kept >= 2) {
+      last = p;
+      last_horizontal = out[kept - 2].y == p.y;
+    }
   }
   pts.resize(kept);
   return route{std::move(pts)};

@@ -167,19 +167,23 @@ inline clean_scan scan_clean_ring(const double* a, std::size_t n) {
 #if defined(__SSE2__)
   // Lanes (a[k], a[k+1]) against (a[k+2], a[k+3]) and (a[k+4], a[k+5]), two vertices at a time.
   // Every test accumulates in registers and is read once at the end: `mismatch` collects the
-  // lanes whose equality differs from the expected pattern (all ones there), `not_finite` the
-  // differences v - v, which are +0 (no bits set) exactly for finite v and NaN otherwise.
+  // lanes whose equality differs from the expected pattern (all ones there); lane 0 of the
+  // extremes holds x, lane 1 y.
+  //
+  // Finiteness needs no test of its own. In the pattern every coordinate is expected equal to a
+  // neighbour's (x along its vertical edge, y along its horizontal one), and a NaN equals
+  // nothing, so a NaN is a mismatch. An infinity is its lane's minimum or maximum (min and max
+  // keep -inf and +inf whatever the order), so finite extremes mean finite coordinates.
   const __m128d expect_ab = fh ? _mm_castsi128_pd(_mm_set_epi64x(-1, 0))   // y equal, x not
                                : _mm_castsi128_pd(_mm_set_epi64x(0, -1));  // x equal, y not
   const __m128d expect_bc =  // the next edge has the other axis
       _mm_xor_pd(expect_ab, _mm_castsi128_pd(_mm_set1_epi64x(-1)));
-  __m128d mismatch = _mm_setzero_pd(), not_finite = _mm_setzero_pd();
-  __m128d lo = _mm_set1_pd(a[0]), hi = lo;
+  __m128d mismatch = _mm_setzero_pd();
+  __m128d lo = _mm_loadu_pd(a), hi = lo;
   auto two_vertices = [&](const double* p, __m128d& lo_acc, __m128d& hi_acc) {
     const __m128d A = _mm_loadu_pd(p), B = _mm_loadu_pd(p + 2), C = _mm_loadu_pd(p + 4);
     mismatch = _mm_or_pd(mismatch, _mm_or_pd(_mm_xor_pd(_mm_cmpeq_pd(A, B), expect_ab),
                                              _mm_xor_pd(_mm_cmpeq_pd(B, C), expect_bc)));
-    not_finite = _mm_or_pd(not_finite, _mm_or_pd(_mm_sub_pd(A, A), _mm_sub_pd(B, B)));
     lo_acc = _mm_min_pd(lo_acc, _mm_min_pd(A, B));
     hi_acc = _mm_max_pd(hi_acc, _mm_max_pd(A, B));
   };
@@ -195,7 +199,8 @@ inline clean_scan scan_clean_ring(const double* a, std::size_t n) {
   lo = _mm_min_pd(lo, lo2);
   hi = _mm_max_pd(hi, hi2);
   double min_x = _mm_cvtsd_f64(lo), max_x = _mm_cvtsd_f64(hi);  // lane 0 holds the x values
-  const __m128i finite_bits = _mm_castpd_si128(not_finite);
+  // v - v is +0 (no bits set) exactly for finite v, NaN otherwise.
+  const __m128i finite_bits = _mm_castpd_si128(_mm_or_pd(_mm_sub_pd(lo, lo), _mm_sub_pd(hi, hi)));
   bool ok = _mm_movemask_pd(mismatch) == 0 &&
             _mm_movemask_epi8(_mm_cmpeq_epi8(finite_bits, _mm_setzero_si128())) == 0xFFFF;
 #else

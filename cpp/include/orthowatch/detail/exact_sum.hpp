@@ -38,7 +38,7 @@ class exact_sum {
   template <class Point>
   void add_polyline(const Point* p, std::size_t n) {
 #if defined(__SSE2__)
-    if (fast_ && add_polyline_exact_in_pairs(p, n)) return;
+    if (fast_ && (add_polyline_small_integers(p, n) || add_polyline_exact_in_pairs(p, n))) return;
 #endif
     std::size_t i = 1;
     bool x_added = false;  // when the fast sum stops: segment i's x part is already in
@@ -63,6 +63,67 @@ class exact_sum {
   }
 
 #if defined(__SSE2__)
+  // The most common case, integer coordinates of magnitude at most 2^51, needs no rounding test
+  // per step: each difference is an integer of at most 2^52, so exact, and the partial sums of
+  // non-negative integers are exact while the lane's total stays below 2^53 (once a partial sum
+  // reaches 2^53 the rounded sums never fall below it again, so the final test sees it). Per
+  // point only "integer and small" is tested. For |v| <= 2^51, v + 1.5 * 2^52 lies in
+  // [2^52, 2^53], where the doubles are exactly the integers, so v + 1.5 * 2^52 - 1.5 * 2^52 == v
+  // holds for integer v and for no other; a NaN fails it, and larger values and infinities fail
+  // the magnitude test. Gives up (adding nothing) at the first block that fails, so that other
+  // inputs lose little before the general path.
+  template <class Point>
+  bool add_polyline_small_integers(const Point* p, std::size_t n) {
+    if (n == 0) return false;
+    const __m128d sign = _mm_set1_pd(-0.0), shift = _mm_set1_pd(0x1.8p52);
+    const __m128d all = _mm_castsi128_pd(_mm_set1_epi64x(-1));
+    // Two sums and two magnitudes (odd and even points), so that each add and max waits only
+    // for the one two points back.
+    __m128d sum = _mm_setzero_pd(), sum2 = sum, magnitude = sum, magnitude2 = sum;
+    __m128d integral = all;
+    auto track = [&](__m128d v, __m128d& mag) {
+      integral = _mm_and_pd(integral, _mm_cmpeq_pd(_mm_sub_pd(_mm_add_pd(v, shift), shift), v));
+      mag = _mm_max_pd(mag, _mm_andnot_pd(sign, v));
+    };
+    auto add = [&](__m128d a, __m128d b, __m128d& to) {
+      to = _mm_add_pd(to, _mm_andnot_pd(sign, _mm_sub_pd(b, a)));
+    };
+    __m128d a = _mm_set_pd(p[0].y, p[0].x);
+    track(a, magnitude);
+    constexpr std::size_t block = 64;  // points between two looks at `integral`
+    std::size_t i = 1;
+    while (i + 1 < n) {
+      const std::size_t end = n - i > block ? i + block : n - 1;
+      for (; i < end; i += 2) {
+        const __m128d b = _mm_set_pd(p[i].y, p[i].x), c = _mm_set_pd(p[i + 1].y, p[i + 1].x);
+        track(b, magnitude);
+        track(c, magnitude2);
+        add(a, b, sum);
+        add(b, c, sum2);
+        a = c;
+      }
+      if (_mm_movemask_pd(integral) != 3) return false;
+    }
+    if (i < n) {  // the last point of an even count
+      const __m128d b = _mm_set_pd(p[i].y, p[i].x);
+      track(b, magnitude);
+      add(a, b, sum);
+    }
+    // The joined sum is at least either half, so it also tells whether a half reached 2^53.
+    magnitude = _mm_max_pd(magnitude, magnitude2);
+    sum = _mm_add_pd(sum, sum2);
+    const __m128d limit = _mm_set1_pd(0x1p51), total_limit = _mm_set1_pd(0x1p53);
+    if (_mm_movemask_pd(_mm_and_pd(_mm_and_pd(integral, _mm_cmple_pd(magnitude, limit)),
+                                   _mm_cmplt_pd(sum, total_limit))) != 3)
+      return false;
+    const double sx = _mm_cvtsd_f64(sum), sy = _mm_cvtsd_f64(_mm_unpackhi_pd(sum, sum));
+    const double length = sx + sy, total = sum_ + length;
+    const bool exact =
+        rounding_error(sx, sy, length) == 0.0 && rounding_error(sum_, length, total) == 0.0;
+    if (exact) sum_ = total;
+    return exact;
+  }
+
   // The common case of add_polyline without a branch per step: lane 0 sums |dx|, lane 1 |dy|,
   // and the rounding error of every addition is OR-ed into one register (an exact addition's
   // error is +0, no bits set; an overflow's is NaN). If anything rounded, nothing is added and

@@ -2,11 +2,11 @@
 reduce the problem to"): ``python tests/chain_structure.py [chains] [seed]``.
 
 For random chains of intervals (neighbours overlapping, as columns of a polygon do) it runs the
-programme of cpp/include/orthowatch/optimal.hpp on Fractions, over every interval end as a
-height, and counts, per column and per bend level d (0, 1, 2 above the column's lowest):
+plain programme on Fractions (the one optimal.hpp used before Theorem 2: every interval end as a
+height), and counts, per column and per bend level d (0, 1, 2 above the column's lowest):
 whether the heights of level <= d form an interval, into how many runs of consecutive heights
 level d falls, and how many linear pieces the length has on each run (and with which slopes).
-A near-linear algorithm for the reduced problem would rest on these shapes being O(1).
+These shapes pointed to Theorem 2, which proves them O(1) (tests/test_chain_entries.py).
 """
 
 from __future__ import annotations

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import json
 import os
+import random
 import subprocess
 import sys
 from fractions import Fraction
@@ -27,6 +28,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import orthowatch  # noqa: E402
 from brute_coverage import covers  # noqa: E402
 from brute_optimal import optimum  # noqa: E402
+from chain_structure import random_chain  # noqa: E402
 from end_constraints import as_fraction_ring  # noqa: E402
 from normal_form import optimal_rect_float  # noqa: E402
 from sweep import FULL  # noqa: E402
@@ -66,6 +68,28 @@ def test_optimal_equals_the_reference_on_larger_polygons(n):
         route = orthowatch.solve(P, algorithm="optimal")
         bends, length, _ = optimal_rect_float(as_fraction_ring(P.tolist()))
         assert (route.bends, exact_length(route.points)) == (bends, length), (n, seed)
+
+
+def polygon_of_chain(chain):
+    """The x-monotone polygon whose unit-width columns have the vertical intervals `chain`."""
+    bottom, top = [], []
+    for c, (lo, hi) in enumerate(chain):
+        bottom += [(c, lo), (c + 1, lo)]
+        top += [(c, hi), (c + 1, hi)]
+    return [(float(x), float(y)) for x, y in bottom + top[::-1]]
+
+
+@pytest.mark.parametrize("span, width", [(4, 2), (12, 6), (200, 120)])
+def test_optimal_equals_the_reference_on_random_chains(span, width):
+    """Columns drawn at random (neighbours overlapping), few distinct heights (many ties) to
+    many: Theorem 2's queues meet every shape of the chain programme here."""
+    rng = random.Random(span)
+    for _ in range(120):
+        chain = random_chain(rng, rng.randint(3, 40), span, width)
+        P = polygon_of_chain(chain)
+        route = orthowatch.solve(P, algorithm="optimal")
+        bends, length, _ = optimal_rect_float(as_fraction_ring(P))
+        assert (route.bends, exact_length(route.points)) == (bends, length), chain
 
 
 def test_optimal_in_the_y_frame_equals_the_reference():
@@ -119,10 +143,7 @@ def test_optimal_refuses_what_is_not_proved(options):
         orthowatch.solve(Z, algorithm="optimal", **options)
 
 
-def test_optimal_refuses_large_and_non_monotone_polygons():
-    # the limit is checked before anything else, so untouched zero pages suffice
-    with pytest.raises(orthowatch.InvalidArgumentError, match="10000000 vertices"):
-        orthowatch.solve(np.zeros((10**7 + 2, 2)), algorithm="optimal")
+def test_optimal_refuses_non_monotone_polygons():
     spiral = orthowatch.generate(40, kind="spiral", seed=2)
     with pytest.raises(orthowatch.NotMonotoneError, match="nor is it y-monotone"):
         orthowatch.solve(spiral, algorithm="optimal")

@@ -1,6 +1,14 @@
 // algorithm::optimal (orthowatch/optimal.hpp): the issue's examples, worked out by hand with
-// docs/optimal.md, Corollary 1; coverage checked with covers.hpp; the unsupported cases.
+// docs/optimal.md, Corollary 1; random chains against the plain programme over every height;
+// coverage checked with covers.hpp; the unsupported cases.
+//
+// The chain programme asserts Theorem 2's claims (ii) and (iii) as it goes: keep them on here.
+#undef NDEBUG
 #include <doctest/doctest.h>
+
+#include <algorithm>
+#include <random>
+#include <utility>
 
 #include <orthowatch/covers.hpp>
 
@@ -77,6 +85,99 @@ TEST_CASE("a long corridor between two funnels needs bends: the programme picks 
   CHECK(s.path.length() == 4.0);
   CHECK(covers(p, s.path));
   CHECK(s.path.bends() <= test::solve(p, visibility::rect).bends());
+}
+
+namespace {
+
+using interval = std::pair<long, long>;
+using cost = std::pair<long, long>;  // (bends, vertical length), integers here
+
+// The polygon whose unit-width columns have the vertical intervals `chain`.
+std::vector<double> polygon_of(const std::vector<interval>& chain) {
+  std::vector<point> bottom, top;
+  for (std::size_t c = 0; c < chain.size(); ++c)
+    for (std::size_t d : {c, c + 1}) {
+      bottom.push_back({double(d), double(chain[c].first)});
+      top.push_back({double(d), double(chain[c].second)});
+    }
+  std::reverse(top.begin(), top.end());
+  bottom.insert(bottom.end(), top.begin(), top.end());
+  std::vector<double> xy;
+  for (const point& q : bottom) xy.insert(xy.end(), {q.x, q.y});
+  return xy;
+}
+
+bool inside(long z, const interval& i) { return i.first <= z && z <= i.second; }
+
+// Corollary 1 by its definitions, then the plain programme: the best (bends, length) at every
+// height of every column, a change costing 2 bends (1 next to a window) and its distance.
+cost plain_optimum(const std::vector<interval>& cols) {
+  auto nests = [](const interval& in, const interval& out) {
+    return out.first <= in.first && in.second <= out.second;
+  };
+  std::size_t a = 1, b = cols.size() - 1;  // slab boundaries A and B
+  while (a < cols.size() && nests(cols[a - 1], cols[a])) ++a;
+  while (b > 0 && nests(cols[b], cols[b - 1])) --b;
+  const interval first = cols.front(), last = cols.back();
+  if (a >= b) {
+    const long gap = std::max({0L, first.first - last.second, last.first - first.second});
+    return {0, gap};
+  }
+  std::vector<interval> chain{first};
+  chain.insert(chain.end(), cols.begin() + long(a), cols.begin() + long(b));
+  chain.push_back(last);
+  std::vector<long> heights;
+  for (const interval& i : chain) heights.insert(heights.end(), {i.first, i.second});
+  std::sort(heights.begin(), heights.end());
+  heights.erase(std::unique(heights.begin(), heights.end()), heights.end());
+  const cost none{1L << 40, 0};
+  std::vector<cost> f(heights.size(), none);
+  for (std::size_t i = 0; i < heights.size(); ++i)
+    if (inside(heights[i], first)) f[i] = {0, 0};
+  for (std::size_t c = 1; c < chain.size(); ++c) {
+    const long step = (c == 1 || c + 1 == chain.size()) ? 1 : 2;
+    std::vector<cost> g(heights.size(), none);
+    for (std::size_t i = 0; i < heights.size(); ++i) {
+      if (!inside(heights[i], chain[c])) continue;
+      g[i] = f[i];  // keep the height (none if it was not in the previous column)
+      for (std::size_t j = 0; j < heights.size(); ++j)
+        if (f[j] != none)
+          g[i] = std::min(g[i], cost{f[j].first + step,
+                                     f[j].second + std::abs(heights[i] - heights[j])});
+    }
+    f = std::move(g);
+  }
+  cost best = *std::min_element(f.begin(), f.end());
+  best.second += long(b - a);  // the horizontal length B - A
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("random chains: the chain programme equals the plain programme over every height") {
+  std::mt19937 rng(7);
+  int bends_seen[8] = {};
+  for (int trial = 0; trial < 600; ++trial) {
+    const long span = std::vector<long>{4, 12, 200}[trial % 3];
+    const long width = std::vector<long>{2, 6, 120}[trial % 3];
+    std::vector<interval> cols;
+    const std::size_t k = 3 + rng() % 38;
+    while (cols.size() < k) {  // neighbours overlap in more than a point
+      const long lo = long(rng() % (span + 1)), hi = lo + 1 + long(rng() % width);
+      if (cols.empty() || (lo < cols.back().second && hi > cols.back().first))
+        cols.push_back({lo, hi});
+    }
+    const auto p = polygon_of(cols);
+    const auto s = optimal(p, orthowatch::orientation::x);
+    const cost want = plain_optimum(cols);
+    REQUIRE(long(s.path.bends()) == want.first);
+    REQUIRE(s.path.length() == double(want.second));
+    REQUIRE(covers(p, s.path));
+    ++bends_seen[std::min<std::size_t>(s.path.bends(), 7)];
+  }
+  int kinds = 0;
+  for (int n : bends_seen) kinds += n > 0;
+  CHECK(kinds >= 4);  // not only the easy 0-bend chains
 }
 
 TEST_CASE("a y-monotone polygon that is not x-monotone is solved in the y frame") {

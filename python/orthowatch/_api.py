@@ -178,7 +178,7 @@ def solve(
     ``"heuristic"`` (the paper's route simplified while an exact coverage test allows; best
     effort, not optimal, at most 2000 vertices: docs/heuristic.md) or ``"optimal"`` (fewest bends,
     then least length, over all routes; proved and implemented so far for ``visibility="rect"``
-    without ``start``, for x- or y-monotone polygons of at most 10^7 vertices: docs/optimal.md;
+    without ``start``, for x- or y-monotone polygons, in O(n): docs/optimal.md;
     other cases raise InvalidArgumentError);
     ``start`` (fixed variant) is a point on the boundary of P where the route must begin.
     ``orientation``: ``"x"`` solves the polygon as given (x-monotone, else a path polygon of its

@@ -16,7 +16,7 @@ n >= 10^5; ns/vertex flat within 2x from 10^4 to 10^7.
 ``python -m orthowatch.bench --path`` prints the solve time on snakes (path polygons that are not
 x-monotone, ``generate(kind="snake")``) for n = 10^3 ... 10^6.
 
-``python -m orthowatch.bench --optimal [--count C]`` prints, for n = 10^2 ... 10^6 and C generated
+``python -m orthowatch.bench --optimal [--count C]`` prints, for n = 10^2 ... 10^7 and C generated
 polygons each (C / 5 from 10^5; "rect", no start), how often the paper's route has more bends
 than ``algorithm="optimal"`` (and how many more), how often it has as many bends but is longer
 (and the mean relative excess), and both C++ times with the optimum's time per vertex.
@@ -144,7 +144,7 @@ def path_table(sizes: List[int], repeat: int) -> None:
                       f"{auto_s * 1e3:>9.3f} {auto_runs[0][3]:>10}", flush=True)
 
 
-OPTIMAL_SIZES = [100, 1000, 10000, 100000, 1000000]
+OPTIMAL_SIZES = [100, 1000, 10000, 100000, 1000000, 10000000]
 
 
 def _exact_length(points: np.ndarray) -> Fraction:

@@ -14,36 +14,22 @@
 // The staircase is a height z_c per column of a chain: a virtual column holding I_first, the
 // columns between A and B, a virtual column holding I_last. Changing height between two real
 // columns costs two bends (H V H), between a virtual and a real column one (the route starts or
-// ends with a vertical segment), and |z_c - z_{c+1}| of length. A left-to-right dynamic
-// programme over the polygon's y-values (optimal heights are among them: the interval ends)
-// keeps, per height, the best (bends, exact length); a height change comes from the previous
-// column's lowest bend count, from the nearest height of the best run there. The heights of a
-// column are kept as runs on which the length is one line (window_staircase below), so a column
-// costs O(r^2 log h) exact comparisons for r runs and h distinct y-values. r is a handful on
-// every polygon measured (at most 11), but no bound on it is proved yet, hence
-// optimal_run_limit.
+// ends with a vertical segment), and |z_c - z_{c+1}| of length. window_staircase solves this
+// chain exactly in O(k) for k columns (docs/optimal.md, Theorem 2), with exact lengths; so the
+// whole solve is O(n) after the slab decomposition.
 #pragma once
 
 #include <algorithm>
+#include <array>
+#include <cassert>
 #include <cstddef>
-#include <cstdint>
-#include <limits>
-#include <string>
 #include <vector>
 
 #include "detail/exact_sum.hpp"
-#include "errors.hpp"
 #include "route.hpp"
 #include "slabs.hpp"
 
 namespace orthowatch {
-
-// Larger polygons get invalid_argument_error (the benchmark's largest size).
-inline constexpr std::size_t optimal_vertex_limit = 10000000;
-
-// A column whose heights fall into more runs than this gets invalid_argument_error instead of an
-// unbounded running time: no bound on the runs is proved, and the most ever measured is 11.
-inline constexpr std::size_t optimal_run_limit = 64;
 
 namespace detail {
 
@@ -71,85 +57,81 @@ inline route vertical_between_ends(const slabs& s, double x) {
   return route{{point{x, lo0 > lo1 ? lo0 : lo1}}};
 }
 
-// A run of the chain programme: the heights first..last (indices into the sorted heights) of one
-// column that share a bend count and whose lengths lie on one line, and how they were reached:
-// kept from the same height of the previous column, or moved there from the nearest height of
-// the previous column's run `source`. Lengths are sums of constants and distances |y - y'|, so
-// every line has slope -1, 0 or +1.
-struct run_shape {
-  std::uint32_t first, last;
-  bool moved;
-  std::uint32_t source;
+// The chain programme (docs/optimal.md, Theorem 2). Columns of the chain: 0 = {I_first},
+// 1..k = slabs first..first+k-1, k + 1 = {I_last}; a height change into a column costs 2 bends
+// (1 into column 1 and into {I_last}: the route starts or ends with the vertical) and its
+// vertical distance.
+//
+// Every chain route ends with its last height change, so the best way to a height z of column t
+// is the best *entry* holding z: the flat entry (no change yet: the heights of
+// I_first ∩ ... ∩ I_t, length 0), or the entry of the change into some column c <= t, which holds
+// heights of I_c ∩ ... ∩ I_t and comes from the lowest bend count d of column c - 1, whose heights
+// form an interval J = [p, q]. Theorem 2: such an entry matters only above q or below p, where
+// its length is one line (the length to the best source at q, or at p, plus the distance); the
+// lowest bend count of a column is alive on one side only; and among the live entries of one
+// bend count and one side, the newest holds the others' heights at the same length. So a column
+// is at most six entries and the flat one, and costs O(1).
+
+// How an entry's route was made: at `column` it changed height from `from`, a height of the
+// route of step record `source` (the flat entry's record has no source).
+struct chain_step {
+  std::size_t column;
+  std::size_t source;
+  double from;
 };
 
-struct chain_run {
-  run_shape shape;
+inline constexpr std::size_t no_record = static_cast<std::size_t>(-1);
+
+// An entry: the heights [bottom, top] of the current column reached by changing height at
+// `column` from height `from` of the route of step record `source`; its length at z is that
+// route's length at `from` plus |z - from|. `up`: it lies above its source's J, else below.
+struct chain_entry {
+  bool alive = false;
+  bool up = true;
+  int bends = 0;
+  double from = 0.0, bottom = 0.0, top = -1.0;
+  std::size_t column = 0, source = no_record;
+  std::size_t record = no_record;  // its own step record, once it is a source
+
+  // Restricts the entry to a column's interval; an empty interval kills it for good.
+  void clamp(double lo, double hi) {
+    if (lo > bottom) bottom = lo;
+    if (hi < top) top = hi;
+    alive = alive && bottom <= top;
+  }
+  // Its height of least length: the end nearest its source.
+  double nearest() const { return up ? bottom : top; }
+};
+
+// Where the changes into the next column come from: the lowest bend count, its heights J, and
+// the route (a step record) whose height `up_from` is the best start of a move up, `down_from`
+// of a move down.
+struct chain_source {
   int bends;
-  exact_sum length;  // at heights[first]
-  int slope;         // length(y) = length + slope * (y - heights[first])
+  double p, q;  // J = [p, q]
+  std::size_t record;
+  double up_from, down_from;
 };
 
-// One height's best way in: (bends, exact length), its provenance and the slope of its line.
-struct chain_candidate {
-  int bends;
-  exact_sum length;
-  bool moved;
-  std::uint32_t source;
-  int slope;
-};
-
-inline bool cheaper(const chain_candidate& a, const chain_candidate& b) {
-  if (a.bends != b.bends) return a.bends < b.bends;
-  return compare(a.length, b.length) < 0;
-}
-
-inline bool same_provenance(const chain_candidate& a, const chain_candidate& b) {
-  return a.moved == b.moved && (!a.moved || a.source == b.source);
-}
-
-// The staircase programme between the windows (see the file comment). Columns of the chain:
-// 0 = {I_first}, 1..k = slabs first..first+k-1, k + 1 = {I_last}. Each column is a short list of
-// runs (a handful on every polygon measured: tests/chain_structure.py), so a column costs a few
-// exact comparisons per run plus a bisection where two candidates trade places.
 class window_staircase {
  public:
   window_staircase(const slabs& s, std::size_t first, std::size_t count)
-      : s_(s), first_(first), count_(count) {
-    for (std::size_t t = 0; t < s.size(); ++t) {
-      heights_.push_back(s.lo[t]);
-      heights_.push_back(s.hi[t]);
-    }
-    std::sort(heights_.begin(), heights_.end());
-    heights_.erase(std::unique(heights_.begin(), heights_.end()), heights_.end());
-  }
+      : s_(s), first_(first), count_(count) {}
 
   route solve() {
-    const std::size_t columns = count_ + 2;
-    std::vector<chain_run> runs{first_column()};
-    record(runs);
-    for (std::size_t c = 1; c < columns; ++c) {
-      const int step_bends = (c == 1 || c + 1 == columns) ? 1 : 2;
-      runs = step(c, step_bends, runs);
-      if (runs.size() > optimal_run_limit)
-        throw invalid_argument_error(
-            "algorithm 'optimal' stopped: the heights of column " + std::to_string(c) +
-            " fall into " + std::to_string(runs.size()) + " runs, more than the " +
-            std::to_string(optimal_run_limit) +
-            " it allows (never seen before; please report this polygon)");
-      record(runs);
+    const std::size_t last = count_ + 1;  // the virtual column {I_last}
+    steps_.push_back(chain_step{0, no_record, 0.0});  // record 0: the flat entry
+    flat_lo_ = lo(0);
+    flat_hi_ = hi(0);
+    for (std::size_t t = 1; t <= last; ++t) {
+      const chain_source src = lowest_source();
+      const int bends = src.bends + ((t == 1 || t == last) ? 1 : 2);
+      clamp_all(lo(t), hi(t));
+      if (t == last) return finish(src, bends);
+      push(src, bends, t, true);
+      push(src, bends, t, false);
     }
-    // Lengths are linear on a run, so the best height of the last column is a run's end.
-    std::uint32_t end = runs.front().shape.first;
-    chain_candidate best = kept(runs.front(), end);
-    for (const chain_run& r : runs)
-      for (std::uint32_t i : {r.shape.first, r.shape.last}) {
-        const chain_candidate c = kept(r, i);
-        if (cheaper(c, best)) {
-          best = c;
-          end = i;
-        }
-      }
-    return trace(end);
+    return route{};  // not reached: the loop returns at the last column
   }
 
  private:
@@ -163,158 +145,145 @@ class window_staircase {
     if (c == count_ + 1) return s_.hi.back();
     return s_.hi[first_ + c - 1];
   }
-  // The indices of the heights in column c's interval (its ends are heights, so it is nonempty).
-  std::uint32_t lowest_index(std::size_t c) const {
-    return static_cast<std::uint32_t>(
-        std::lower_bound(heights_.begin(), heights_.end(), lo(c)) - heights_.begin());
-  }
-  std::uint32_t highest_index(std::size_t c) const {
-    return static_cast<std::uint32_t>(
-        std::upper_bound(heights_.begin(), heights_.end(), hi(c)) - heights_.begin() - 1);
+
+  bool flat_alive() const { return flat_lo_ <= flat_hi_; }
+
+  // Entries live in six slots, (bends mod 3, side): the bend counts alive are always within
+  // d..d+2 for the lowest d, so a slot is reused only after its previous bend count died.
+  chain_entry& slot(int bends, bool up) {
+    return entries_[static_cast<std::size_t>(bends % 3) * 2 + (up ? 1 : 0)];
   }
 
-  chain_run first_column() const {
-    return chain_run{{lowest_index(0), highest_index(0), false, 0}, 0, exact_sum{}, 0};
+  chain_entry& lowest_entry() {
+    chain_entry* best = nullptr;
+    for (chain_entry& e : entries_)
+      if (e.alive && (!best || e.bends < best->bends)) best = &e;
+    // Feasible chains (neighbouring intervals overlap) always have a live entry.
+    assert(best);
+    // Theorem 2 (ii): the lowest bend count is alive on one side only.
+    assert(!slot(best->bends, !best->up).alive || slot(best->bends, !best->up).bends != best->bends);
+    return *best;
   }
 
-  // run.length + slope * (heights[i] - heights[first]), exactly.
-  exact_sum length_at(const chain_run& r, std::uint32_t i) const {
-    exact_sum out = r.length;
-    if (r.slope == 0 || i == r.shape.first) return out;
-    exact_sum d;
-    d.add_distance(heights_[r.shape.first], heights_[i]);
-    const bool up = heights_[i] > heights_[r.shape.first];
-    out.add_sum(d, (r.slope > 0) != up);  // the line rises towards i: add, else subtract
-    return out;
-  }
-
-  chain_candidate kept(const chain_run& r, std::uint32_t i) const {
-    return {r.bends, length_at(r, i), false, 0, r.slope};
-  }
-
-  // From the nearest height of source run r: its length there plus the distance.
-  chain_candidate moved(const std::vector<chain_run>& prev, std::uint32_t source,
-                        std::uint32_t i, int bends) const {
-    const chain_run& r = prev[source];
-    const std::uint32_t j = i < r.shape.first ? r.shape.first : i > r.shape.last ? r.shape.last : i;
-    exact_sum length = length_at(r, j);
-    length.add_distance(heights_[j], heights_[i]);
-    const int slope = i < r.shape.first ? -1 : i > r.shape.last ? 1 : r.slope;
-    return {bends, std::move(length), true, source, slope};
-  }
-
-  // Height i of the next column: kept from `keep` (if i is in a previous run) or moved from the
-  // best run of the lowest bend count. Ties keep, then take the earlier source.
-  chain_candidate best_at(const std::vector<chain_run>& prev, const chain_run* keep,
-                          const std::vector<std::uint32_t>& sources, int moved_bends,
-                          std::uint32_t i) const {
-    chain_candidate best = moved(prev, sources.front(), i, moved_bends);
-    for (std::size_t k = 1; k < sources.size(); ++k) {
-      chain_candidate c = moved(prev, sources[k], i, moved_bends);
-      if (cheaper(c, best)) best = std::move(c);
+  std::size_t record_of(chain_entry& e) {
+    if (e.record == no_record) {
+      e.record = steps_.size();
+      steps_.push_back(chain_step{e.column, e.source, e.from});
     }
-    if (keep) {
-      chain_candidate c = kept(*keep, i);
-      if (!cheaper(best, c)) best = std::move(c);
-    }
-    return best;
+    return e.record;
   }
 
-  std::vector<chain_run> step(std::size_t c, int step_bends, const std::vector<chain_run>& prev) {
-    int lowest = std::numeric_limits<int>::max();
-    for (const chain_run& r : prev) lowest = r.bends < lowest ? r.bends : lowest;
-    std::vector<std::uint32_t> sources;
-    for (std::uint32_t k = 0; k < prev.size(); ++k)
-      if (prev[k].bends == lowest) sources.push_back(k);
-    const std::uint32_t lo_i = lowest_index(c), hi_i = highest_index(c);
-    // Within a segment between these cuts every candidate is one line: the kept run does not
-    // change, nor does any height's side of any source run.
-    std::vector<std::uint32_t> cuts{lo_i, hi_i + 1};
-    for (const chain_run& r : prev)
-      for (std::uint32_t e : {r.shape.first, r.shape.last + 1})
-        if (lo_i < e && e <= hi_i) cuts.push_back(e);
-    std::sort(cuts.begin(), cuts.end());
-    cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
-    std::vector<chain_run> out;
-    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
-      const std::uint32_t a = cuts[k], b = cuts[k + 1] - 1;
-      const chain_run* keep = nullptr;
-      for (const chain_run& r : prev)
-        if (r.shape.first <= a && b <= r.shape.last) keep = &r;
-      const int moved_bends = lowest + step_bends;
-      // Lines cross at most once each, so every candidate wins on one interval of the segment.
-      for (std::uint32_t i = a; i <= b;) {
-        chain_candidate here = best_at(prev, keep, sources, moved_bends, i);
-        std::uint32_t last = i, high = b;
-        while (last < high) {
-          const std::uint32_t mid = last + (high - last + 1) / 2;
-          if (same_provenance(best_at(prev, keep, sources, moved_bends, mid), here)) last = mid;
-          else high = mid - 1;
-        }
-        append(out, i, last, std::move(here));
-        i = last + 1;
-      }
+  // The lowest bend count of the column just finished, its heights J and its best source: the
+  // entry holding J (its length is one line falling towards its own source, so its least
+  // length minus z is at its top, its least length plus z at its bottom).
+  chain_source lowest_source() {
+    if (flat_alive()) return chain_source{0, flat_lo_, flat_hi_, 0, flat_hi_, flat_lo_};
+    chain_entry& e = lowest_entry();
+    return chain_source{e.bends, e.bottom, e.top, record_of(e), e.top, e.bottom};
+  }
+
+  void clamp_all(double l, double u) {
+    if (l > flat_lo_) flat_lo_ = l;
+    if (u < flat_hi_) flat_hi_ = u;
+    for (chain_entry& e : entries_) e.clamp(l, u);
+  }
+
+  // The entry of the change into column t on one side of J: up holds [max(q, l_t), u_t], down
+  // [l_t, min(p, u_t)]. It replaces a live entry of its slot (Theorem 2 (iii): that one has the
+  // same bend count, the same end facing J and the same length line, and fewer heights).
+  void push(const chain_source& src, int bends, std::size_t t, bool up) {
+    const double l = lo(t), u = hi(t);
+    chain_entry e;
+    e.alive = true;
+    e.up = up;
+    e.bends = bends;
+    e.from = up ? src.up_from : src.down_from;
+    e.bottom = up ? (src.q > l ? src.q : l) : l;
+    e.top = up ? u : (src.p < u ? src.p : u);
+    e.column = t;
+    e.source = src.record;
+    if (e.bottom > e.top) return;
+    chain_entry& old = slot(bends, up);
+    assert(!old.alive || (old.bends == bends && (up ? old.bottom == e.bottom : old.top == e.top) &&
+                          e.bottom <= old.bottom && old.top <= e.top));
+    old = e;
+  }
+
+  // The exact length of the route that reaches height h on step record r.
+  exact_sum length_to(std::size_t r, double h) const {
+    exact_sum out;
+    for (; r != 0; r = steps_[r].source) {
+      out.add_distance(steps_[r].from, h);
+      h = steps_[r].from;
     }
     return out;
   }
 
-  // Adds heights first..last with one line, joining the previous run when it continues it.
-  void append(std::vector<chain_run>& out, std::uint32_t first, std::uint32_t last,
-              chain_candidate c) const {
-    if (!out.empty()) {
-      chain_run& p = out.back();
-      if (p.shape.last + 1 == first && p.bends == c.bends && p.shape.moved == c.moved &&
-          (!c.moved || p.shape.source == c.source) && (p.slope == c.slope) &&
-          compare(length_at(p, first), c.length) == 0) {
-        p.shape.last = last;
-        return;
-      }
+  // The best route into {I_last}: a live entry at its height nearest its source, the flat
+  // entry, or a change into I_last from the last source. Lengths are compared only here,
+  // exactly, by walking each candidate's step records.
+  route finish(const chain_source& src, int change_bends) {
+    struct choice {
+      int bends;
+      std::size_t record;    // of the route that reaches I_last
+      double height;         // in I_last
+      bool change;           // the route changes height into I_last, from `from`
+      double from;
+      exact_sum length;
+    };
+    std::vector<choice> choices;
+    if (flat_alive()) choices.push_back({0, 0, flat_lo_, false, 0.0, exact_sum{}});
+    for (chain_entry& e : entries_)
+      if (e.alive) choices.push_back({e.bends, record_of(e), e.nearest(), false, 0.0, exact_sum{}});
+    const double l = lo(count_ + 1), u = hi(count_ + 1);
+    const double up_h = src.q > l ? src.q : l, down_h = src.p < u ? src.p : u;
+    if (up_h <= u) choices.push_back({change_bends, src.record, up_h, true, src.up_from, exact_sum{}});
+    if (l <= down_h)
+      choices.push_back({change_bends, src.record, down_h, true, src.down_from, exact_sum{}});
+    for (choice& c : choices) {
+      c.length = length_to(c.record, c.change ? c.from : c.height);
+      if (c.change) c.length.add_distance(c.from, c.height);
     }
-    out.push_back(chain_run{{first, last, c.moved, c.source}, c.bends, std::move(c.length), c.slope});
+    const choice* best = &choices.front();
+    for (const choice& c : choices)
+      if (c.bends < best->bends ||
+          (c.bends == best->bends && compare(c.length, best->length) < 0))
+        best = &c;
+    return trace(*best);
   }
 
-  void record(const std::vector<chain_run>& runs) {
-    offsets_.push_back(shapes_.size());
-    for (const chain_run& r : runs) shapes_.push_back(r.shape);
-  }
-
-  route trace(std::uint32_t end) const {
+  template <class Choice>
+  route trace(const Choice& end) const {
     const std::size_t columns = count_ + 2;
-    std::vector<std::uint32_t> z(columns);
-    z[columns - 1] = end;
-    for (std::size_t c = columns - 1; c > 0; --c) {
-      const run_shape& r = shape_holding(c, z[c]);
-      const std::uint32_t i = z[c];
-      if (!r.moved) {
-        z[c - 1] = i;
-        continue;
-      }
-      const run_shape& src = shapes_[offsets_[c - 1] + r.source];
-      z[c - 1] = i < src.first ? src.first : i > src.last ? src.last : i;
+    std::vector<double> z(columns);
+    std::size_t upto = columns;  // heights of columns [column, upto) are still to be set
+    double h = end.height;
+    if (end.change) {
+      z[columns - 1] = end.height;
+      upto = columns - 1;
+      h = end.from;
     }
-    std::vector<point> pts{{s_.x[first_], heights_[z[0]]}};
+    for (std::size_t r = end.record; r != no_record; r = steps_[r].source) {
+      const chain_step& st = steps_[r];
+      for (std::size_t c = st.column; c < upto; ++c) z[c] = h;
+      upto = st.column;
+      h = st.from;
+    }
+    std::vector<point> pts{{s_.x[first_], z[0]}};
     for (std::size_t c = 1; c + 1 < columns; ++c) {
       const double left = s_.x[first_ + c - 1], right = s_.x[first_ + c];
-      if (z[c] != z[c - 1]) pts.push_back({left, heights_[z[c]]});
-      pts.push_back({right, heights_[z[c]]});
+      if (z[c] != z[c - 1]) pts.push_back({left, z[c]});
+      pts.push_back({right, z[c]});
     }
-    if (z[columns - 1] != z[columns - 2])
-      pts.push_back({s_.x[first_ + count_], heights_[z[columns - 1]]});
+    if (z[columns - 1] != z[columns - 2]) pts.push_back({s_.x[first_ + count_], z[columns - 1]});
     return normalised_route(std::move(pts));
-  }
-
-  const run_shape& shape_holding(std::size_t c, std::uint32_t i) const {
-    const std::size_t end = c + 1 < offsets_.size() ? offsets_[c + 1] : shapes_.size();
-    std::size_t k = offsets_[c];
-    while (k + 1 < end && shapes_[k].last < i) ++k;  // runs are sorted and cover the column
-    return shapes_[k];
   }
 
   const slabs& s_;
   std::size_t first_, count_;
-  std::vector<double> heights_;
-  std::vector<run_shape> shapes_;     // every column's runs, for the trace back
-  std::vector<std::size_t> offsets_;  // where each column's runs start in shapes_
+  double flat_lo_ = 0.0, flat_hi_ = 0.0;
+  std::array<chain_entry, 6> entries_;
+  std::vector<chain_step> steps_;    // step records of the entries used as sources
 };
 
 }  // namespace detail

@@ -187,7 +187,7 @@ inline solution paper_solution(const double* xy, std::size_t n, const solve_opti
   return {std::move(in_x->path), orientation::x};
 }
 
-inline void check_optimal_applies(std::size_t n, const solve_options& options) {
+inline void check_optimal_applies(const solve_options& options) {
   const std::string why = " so far (docs/optimal.md); use algorithm 'heuristic' or 'paper'";
   if (options.model != visibility::rect)
     throw invalid_argument_error("algorithm 'optimal' is proved and implemented for visibility "
@@ -195,10 +195,6 @@ inline void check_optimal_applies(std::size_t n, const solve_options& options) {
   if (options.start)
     throw invalid_argument_error("algorithm 'optimal' is proved and implemented without a "
                                  "start point only" + why);
-  if (n > optimal_vertex_limit)
-    throw invalid_argument_error("algorithm 'optimal' is limited to " +
-                                 std::to_string(optimal_vertex_limit) + " vertices (got " +
-                                 std::to_string(n) + ")");
 }
 
 inline route optimal_in_y_frame(const double* xy, std::size_t n) {
@@ -215,7 +211,7 @@ inline route optimal_in_y_frame(const double* xy, std::size_t n) {
 // Theorem 1 is about every route in P, so one monotone frame is enough: x when the polygon is
 // x-monotone, else y when it is y-monotone. Path polygons are not covered by the theory yet.
 inline solution optimal_solution(const double* xy, std::size_t n, const solve_options& options) {
-  check_optimal_applies(n, options);
+  check_optimal_applies(options);
   if (options.frame == orientation::y) return {optimal_in_y_frame(xy, n), orientation::y};
   const ring r = ring::from_xy(xy, n);
   try {

@@ -190,13 +190,20 @@ class align_path {
     return a.y < b.y ? u.at.y < v.at.y : u.at.y > v.at.y;
   }
 
-  // The same stretch as forward(u, v), made from Pi's own buffer (Pi is used up).
-  std::vector<point> take(const position& u, const position& v) && {
+  // The same stretch as forward(u, v), made from Pi's own buffer (Pi is used up), and already
+  // a normalised route: Pi's segments alternate between horizontal and vertical and none is
+  // empty (a group starts because its slab misses the corridor holding the previous group's
+  // height, so consecutive heights differ), so the only repeats are u or v coinciding with
+  // the neighbouring vertex of Pi. This saves normalised_route's pass over the whole route.
+  std::vector<point> take_normalised(const position& u, const position& v) && {
+    const bool drop_u = u.seg < v.seg && u.at == pts_[u.seg + 1];
+    const bool drop_v = u.seg < v.seg ? v.at == pts_[v.seg] : v.at == u.at;
     std::vector<point> out = std::move(pts_);
     out.resize(v.seg + 1);
     out[u.seg] = u.at;  // Pi's vertex u.seg is at or before u: replaced by u
-    out.erase(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(u.seg));
-    out.push_back(v.at);
+    if (!drop_v) out.push_back(v.at);
+    const std::size_t first = u.seg + (drop_u ? 1 : 0);
+    if (first > 0) out.erase(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(first));
     return out;
   }
 
@@ -285,7 +292,7 @@ inline route paper_route_from_scan(paper_scan& scan, visibility vis,
   align_path pi(groups);
   const trimmed_stretch t = trim(pi, vis, a, b);
   if (start) return fixed_route(pi, t, *start);
-  return normalised_route(std::move(pi).take(t.from, t.to));
+  return route{std::move(pi).take_normalised(t.from, t.to)};
 }
 
 }  // namespace detail

@@ -1,11 +1,11 @@
-"""algorithm="optimal" ("rect", float variant; docs/optimal.md, Theorem 1 and Corollary 1).
+"""algorithm="optimal" ("rect", float variant; docs/optimal.md, Theorems 1 and 2, Corollary 1).
 
 - Against the exact brute force (tests/brute_optimal.py, which searches every route): equal
   bends and exactly equal length on 2,000 generated polygons of 1-8 slabs (3,000 of 1-10 slabs in
   the full sweep).
 - Against the pure-Python reference of the reduced problem (tests/normal_form.py, a Dijkstra on
-  Fractions, written independently of optimal.hpp's programme) on larger polygons, in both
-  frames.
+  Fractions, written independently of optimal.hpp's programme) on larger polygons, on polygons
+  made from random chains of columns, in both frames.
 - Never worse than the paper's or the heuristic's route.
 Every route obtained from ``orthowatch.solve`` is also checked by the exact CGAL verifier (the
 autouse fixture in conftest.py).

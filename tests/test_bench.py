@@ -31,3 +31,19 @@ def test_bench_path_prints_a_row_per_kind_size_and_model():
         ("spiral", "1000", "rect"), ("spiral", "1000", "axis")]
     for row in rows:
         assert len(row) == 8 and float(row[4]) > 0 and float(row[6]) > 0 and row[7] in ("x", "y")
+
+
+def test_bench_optimal_counts_add_up():
+    out = subprocess.run(
+        [sys.executable, "-m", "orthowatch.bench", "--optimal", "--sizes", "100", "1000",
+         "--count", "6"],
+        check=True, capture_output=True, text=True,
+    ).stdout.splitlines()
+    rows = [line.split() for line in out[2:]]
+    assert [int(r[0]) for r in rows] == [100, 1000]
+    for row in rows:
+        more, of = int(row[1]), int(row[3])
+        by = [int(v) for v in row[4].split("/")]
+        longer = int(row[5])
+        assert of == 6 and sum(by) == more and more + longer <= of
+        assert float(row[10]) > 0 and float(row[11]) > 0  # optimal ms, ns/vertex

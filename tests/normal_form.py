@@ -322,6 +322,65 @@ def optimal_rect_fixed_unimodal(ring, start):
     return best_total
 
 
+def fixed_through_boxes(ring, start):
+    """(bends, length) of the best route from ``start`` that meets both *universal boxes*,
+    U_L = [x_min, A] x I_first and U_R = [B, x_max] x I_last (A, B of Corollary 1).
+
+    Every point of U_L lies in every left rectangle of Lemma 1 whatever the route's extent (the
+    columns left of A nest, so I_first lies in each of them and X_j >= A), and U_L lies in P;
+    likewise U_R. So such a route covers, and this is an upper bound for the fixed optimum. It
+    is *not* always the optimum (test_normal_form.py keeps a counterexample): the optimum may
+    watch the right columns through different rectangles at different points. Dijkstra on
+    (grid point, direction, met U_L, met U_R) over the polygon's coordinates and the start's."""
+    import heapq
+
+    cols = columns(ring)
+    first, last = cols[0][2:], cols[-1][2:]
+    A, B = funnel_ends(cols)
+    s = (Fraction(start[0]), Fraction(start[1]))
+    xs = sorted({c[0] for c in cols} | {cols[-1][1], s[0]})
+    ys = sorted({v for c in cols for v in c[2:]} | {s[1]})
+    sections = [_column_at(cols, x) for x in xs]
+
+    def horizontal_ok(i, i2, y):
+        c = next(c for c in cols if c[0] <= xs[i] and xs[i2] <= c[1])
+        return c[2] <= y <= c[3]
+
+    def met(i, j, left, right):
+        x, y = xs[i], ys[j]
+        return (left or (x <= A and first[0] <= y <= first[1]),
+                right or (x >= B and last[0] <= y <= last[1]))
+
+    i0, j0 = xs.index(s[0]), ys.index(s[1])
+    state = (i0, j0, 0) + met(i0, j0, False, False)
+    best = {state: (0, Fraction(0))}
+    heap = [(0, Fraction(0), state)]
+    while heap:
+        bends, length, state = heapq.heappop(heap)
+        if best[state] != (bends, length):
+            continue
+        i, j, d, left, right = state
+        if left and right:
+            return bends, length
+        lo, hi = sections[i]
+        moves = []  # (i2, j2, direction 1..4 = right, left, up, down, distance)
+        if i + 1 < len(xs) and horizontal_ok(i, i + 1, ys[j]):
+            moves.append((i + 1, j, 1, xs[i + 1] - xs[i]))
+        if i >= 1 and horizontal_ok(i - 1, i, ys[j]):
+            moves.append((i - 1, j, 2, xs[i] - xs[i - 1]))
+        if j + 1 < len(ys) and lo <= ys[j] and ys[j + 1] <= hi:
+            moves.append((i, j + 1, 3, ys[j + 1] - ys[j]))
+        if j >= 1 and lo <= ys[j - 1] and ys[j] <= hi:
+            moves.append((i, j - 1, 4, ys[j] - ys[j - 1]))
+        for i2, j2, d2, step in moves:
+            key = (i2, j2, d2) + met(i2, j2, left, right)
+            cost = (bends + (d not in (0, d2)), length + step)
+            if key not in best or cost < best[key]:
+                best[key] = cost
+                heapq.heappush(heap, (cost[0], cost[1], key))
+    raise AssertionError("the boxes are always reachable inside P")
+
+
 # ------------------------------------------------------ the fixed variant (checked, not proved)
 
 

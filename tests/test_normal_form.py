@@ -172,6 +172,27 @@ def test_universal_ends_do_not_suffice_in_the_fixed_variant():
     assert universal[0] == exact[0] + 1, universal
 
 
+def test_universal_boxes_do_not_suffice_in_the_fixed_variant():
+    """Meeting the universal boxes [x_min, A] x I_first and [B, x_max] x I_last from s always
+    covers, and gives the fixed optimum on most starts (598 of 600 sampled by hand), but not
+    here: from s = (2, 1) the optimum goes up to (2, 3) and right to (7, 3) (1 bend, length 7).
+    It watches the rightmost column [11, 12] x [1, 2] from x = 2 and the column [7, 10] from
+    (7, 3); no point of the route lies in the right box [7, 12] x [1, 2]."""
+    from normal_form import fixed_through_boxes
+
+    P = [(-2, 3), (0, 3), (0, 2), (2, 2), (2, 1), (3, 1), (3, 0), (10, 0), (10, 1), (12, 1),
+         (12, 2), (11, 2), (11, 4), (7, 4), (7, 3), (4, 3), (4, 4), (-2, 4)]
+    s = (2, 1)
+    exact = optimum(P, "rect", start=s)
+    assert exact[:2] == (1, 7), exact
+    assert covers(P, [(2, 1), (2, 3), (7, 3)], "rect")
+    assert fixed_through_boxes(as_fraction_ring(P), s) == (2, 8)
+    # ... while on the earlier counterexample the boxes do give the optimum
+    Q = [(3, 1), (4, 1), (4, 0), (5, 0), (5, 1), (6, 1), (6, 3), (7, 3), (7, 4), (5, 4), (5, 2),
+         (3, 2)]
+    assert fixed_through_boxes(as_fraction_ring(Q), (4, Fr(1, 2))) == (1, Fr(7, 2))
+
+
 def test_conjecture_2_fixed_routes_have_unimodal_replacements():
     """Every covering route R from its first point s has an x-unimodal replacement from s (one
     of unimodal_from_route's candidates) that covers and has no more bends and no more length.

@@ -81,13 +81,13 @@ def polygon_of_chain(chain):
 
 @pytest.mark.parametrize("span, width", [(4, 2), (12, 6), (200, 120)])
 def test_optimal_equals_the_reference_on_random_chains(span, width):
-    """Columns drawn at random (neighbours overlapping), few distinct heights (many ties) to
-    many: Theorem 2's queues meet every shape of the chain programme here."""
+    """Columns drawn at random (neighbours overlapping), from few distinct heights (many ties)
+    to many: Theorem 2's entries die, merge and change sides in every way here."""
     rng = random.Random(span)
     for _ in range(120):
         chain = random_chain(rng, rng.randint(3, 40), span, width)
         P = polygon_of_chain(chain)
-        route = orthowatch.solve(P, algorithm="optimal")
+        route = orthowatch.solve(P, algorithm="optimal", orientation="x")
         bends, length, _ = optimal_rect_float(as_fraction_ring(P))
         assert (route.bends, exact_length(route.points)) == (bends, length), chain
 

@@ -82,7 +82,7 @@ def polygon_of_chain(chain):
 @pytest.mark.parametrize("span, width", [(4, 2), (12, 6), (200, 120)])
 def test_optimal_equals_the_reference_on_random_chains(span, width):
     """Columns drawn at random (neighbours overlapping), from few distinct heights (many ties)
-    to many: Theorem 2's entries die, merge and change sides in every way here."""
+    to many: entries of Theorem 2 die and are replaced at many bend counts here."""
     rng = random.Random(span)
     for _ in range(120):
         chain = random_chain(rng, rng.randint(3, 40), span, width)

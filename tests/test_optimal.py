@@ -135,7 +135,7 @@ def test_optimal_handles_all_distinct_heights():
 
 @pytest.mark.parametrize("options", [
     {"visibility": "axis"},
-    {"start": (0, 0)},
+    {"start": (1, 1.5)},  # on the boundary, in neither box of Theorem 3
 ])
 def test_optimal_refuses_what_is_not_proved(options):
     Z = [(0, 0), (2, 0), (2, 2), (3, 2), (3, 3), (1, 3), (1, 1), (0, 1)]

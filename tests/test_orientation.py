@@ -186,3 +186,15 @@ def test_neither_frame_and_bad_orientation():
             reference.solve(np.zeros((4, 3)), orientation=frame)
         with pytest.raises(orthowatch.InvalidArgumentError, match="shape"):
             orthowatch.solve(np.zeros((4, 3)), orientation=frame)
+
+
+@pytest.mark.parametrize("algorithm", ["paper", "optimal"])
+@pytest.mark.parametrize("orientation", ["x", "y", "auto"])
+def test_errors_name_the_callers_coordinates_in_every_frame(algorithm, orientation):
+    """The y frame solves the swapped polygon, but a bad start or a self-intersection is reported
+    in the caller's coordinates, as the x frame reports it."""
+    with pytest.raises(orthowatch.InvalidStartError, match=r"\(1\.5, 0\.5\) is not on the boundary"):
+        orthowatch.solve(Z_POLY, algorithm=algorithm, start=(1.5, 0.5), orientation=orientation)
+    crossed = [(0, 0), (2, 0), (2, 2), (0, 2), (0, 1), (3, 1), (3, 0.5), (0, 0.5)]
+    with pytest.raises(orthowatch.InvalidPolygonError, match=r"meets edge 1-2 at \(2, 0\.5\)"):
+        orthowatch.solve(crossed, algorithm=algorithm, orientation=orientation)

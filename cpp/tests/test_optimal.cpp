@@ -191,6 +191,34 @@ TEST_CASE("a y-monotone polygon that is not x-monotone is solved in the y frame"
   CHECK_THROWS_AS(optimal(c, orthowatch::orientation::x), orthowatch::not_monotone_error);
 }
 
+TEST_CASE("Theorem 3: a start that sees all of P on one side of it") {
+  // Z: A = 2, B = 1, I_first = [0, 1], I_last = [2, 3]. From (0, 0) in U_L the route must reach a
+  // height of I_last at x >= 1 (the rightmost column's rectangle starts there): right, then up.
+  const auto z = test::flat({{0, 0}, {2, 0}, {2, 2}, {3, 2}, {3, 3}, {1, 3}, {1, 1}, {0, 1}});
+  orthowatch::solve_options o;
+  o.method = orthowatch::algorithm::optimal;
+  o.start = point{0, 0};
+  const auto from_left = orthowatch::solve(z.data(), 8, o);
+  CHECK(from_left.points.front().x == 0.0);
+  CHECK(from_left.points.front().y == 0.0);
+  CHECK(from_left.bends() == 1);
+  CHECK(from_left.length() == 3.0);
+  CHECK(covers(z, from_left));
+  // The mirror image: from (3, 3) in U_R, left along the top, then down into I_first at x = 2.
+  o.start = point{3, 3};
+  const auto from_right = orthowatch::solve(z.data(), 8, o);
+  CHECK(from_right.points.front().x == 3.0);
+  CHECK(from_right.bends() == 1);
+  CHECK(from_right.length() == 3.0);
+  CHECK(covers(z, from_right));
+  // (1, 0) lies in U_L and at x >= B: one vertical segment from it up into I_last.
+  o.start = point{1, 0};
+  const auto vertical = orthowatch::solve(z.data(), 8, o);
+  CHECK(vertical.bends() == 0);
+  CHECK(vertical.length() == 2.0);
+  CHECK(covers(z, vertical));
+}
+
 TEST_CASE("unsupported cases raise invalid_argument_error, other polygons not_monotone_error") {
   const auto z = test::flat({{0, 0}, {2, 0}, {2, 2}, {3, 2}, {3, 3}, {1, 3}, {1, 1}, {0, 1}});
   orthowatch::solve_options o;
@@ -198,8 +226,11 @@ TEST_CASE("unsupported cases raise invalid_argument_error, other polygons not_mo
   o.model = visibility::axis;
   CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, o), orthowatch::invalid_argument_error);
   o.model = visibility::rect;
-  o.start = point{0, 0};
+  // (1, 1.5) is on the boundary but in neither U_L = [0, 2] x [0, 1] nor U_R = [1, 3] x [2, 3].
+  o.start = point{1, 1.5};
   CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, o), orthowatch::invalid_argument_error);
+  o.start = point{0.5, 0.5};  // inside P, not on its boundary
+  CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, o), orthowatch::invalid_start_error);
   // A spiral is neither x- nor y-monotone.
   const auto spiral = test::flat({{0, 0}, {5, 0}, {5, 5}, {1, 5}, {1, 2}, {3, 2}, {3, 3},
                                   {2, 3}, {2, 4}, {4, 4}, {4, 1}, {0, 1}});

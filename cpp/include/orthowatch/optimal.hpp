@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// orthowatch — algorithm="optimal" for visibility "rect" without a start point: a route with the
-// fewest bends and, among those, the least length, over all routes (docs/optimal.md, Theorem 1
-// and Corollary 1).
+// orthowatch — algorithm="optimal" for visibility "rect": a route with the fewest bends and, among
+// those, the least length, over all routes (docs/optimal.md): without a start point (Theorem 1,
+// Corollary 1), and from a start point that sees all of P on one side of it (Theorem 3).
 //
 // Corollary 1 reduces the problem to a staircase between two fixed windows. Let A be the largest
 // x such that the columns left of it nest (each inside the next), B the smallest x such that the
@@ -17,12 +17,18 @@
 // ends with a vertical segment), and |z_c - z_{c+1}| of length. window_staircase solves this
 // chain exactly in O(k) for k columns (docs/optimal.md, Theorem 2), with exact lengths; so the
 // whole solve is O(n) after the slab decomposition.
+//
+// Theorem 3: a start point s in U_L = [x_min, A] x I_first sees every point of P left of it, and
+// an optimal route from s is a staircase to the right: the same chain with the virtual first
+// column {s.y} at x = s.x (or, when s.x >= B, one vertical segment from s into I_last). A start
+// in U_R = [B, x_max] x I_last is the mirror image.
 #pragma once
 
 #include <algorithm>
 #include <array>
 #include <cassert>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "detail/exact_sum.hpp"
@@ -113,10 +119,17 @@ struct chain_source {
   double up_from, down_from;
 };
 
+// The chain's virtual first column: the heights [lo, hi] at x. I_first at x = A without a start
+// point; the start's height at its x with one (Theorem 3).
+struct chain_start {
+  double x, lo, hi;
+};
+
 class window_staircase {
  public:
-  window_staircase(const slabs& s, std::size_t first, std::size_t count)
-      : s_(s), first_(first), count_(count) {}
+  // The chain from `start` through slabs first..first+count-1 into {I_last} at x[first + count].
+  window_staircase(const slabs& s, std::size_t first, std::size_t count, chain_start start)
+      : s_(s), first_(first), count_(count), start_(start) {}
 
   route solve() {
     const std::size_t last = count_ + 1;  // the virtual column {I_last}
@@ -136,12 +149,12 @@ class window_staircase {
 
  private:
   double lo(std::size_t c) const {
-    if (c == 0) return s_.lo.front();
+    if (c == 0) return start_.lo;
     if (c == count_ + 1) return s_.lo.back();
     return s_.lo[first_ + c - 1];
   }
   double hi(std::size_t c) const {
-    if (c == 0) return s_.hi.front();
+    if (c == 0) return start_.hi;
     if (c == count_ + 1) return s_.hi.back();
     return s_.hi[first_ + c - 1];
   }
@@ -269,9 +282,9 @@ class window_staircase {
       upto = st.column;
       h = st.from;
     }
-    std::vector<point> pts{{s_.x[first_], z[0]}};
+    std::vector<point> pts{{start_.x, z[0]}};
     for (std::size_t c = 1; c + 1 < columns; ++c) {
-      const double left = s_.x[first_ + c - 1], right = s_.x[first_ + c];
+      const double left = c == 1 ? start_.x : s_.x[first_ + c - 1], right = s_.x[first_ + c];
       if (z[c] != z[c - 1]) pts.push_back({left, z[c]});
       pts.push_back({right, z[c]});
     }
@@ -281,6 +294,7 @@ class window_staircase {
 
   const slabs& s_;
   std::size_t first_, count_;
+  chain_start start_;
   double flat_lo_ = 0.0, flat_hi_ = 0.0;
   std::array<chain_entry, 6> entries_;
   std::vector<chain_step> steps_;    // step records of the entries used as sources
@@ -293,7 +307,59 @@ class window_staircase {
 inline route optimal_route_rect(const slabs& s) {
   const std::size_t a = detail::left_funnel_end(s), b = detail::right_funnel_end(s);
   if (a >= b) return detail::vertical_between_ends(s, s.x[b]);
-  return detail::window_staircase(s, a, b - a).solve();
+  return detail::window_staircase(s, a, b - a, {s.x[a], s.lo.front(), s.hi.front()}).solve();
+}
+
+namespace detail {
+
+// Does the start lie in U_L = [x_min, A] x I_first (it then sees all of P left of it)?
+inline bool in_left_box(const slabs& s, point start) {
+  return start.x <= s.x[left_funnel_end(s)] && s.lo.front() <= start.y &&
+         start.y <= s.hi.front();
+}
+
+// Theorem 3 for a start in U_L: past B, one vertical segment from the start into I_last (or
+// the start alone); otherwise the chain from {start.y} at start.x to {I_last} at B.
+inline route optimal_from_left_box(const slabs& s, point start) {
+  const std::size_t b = right_funnel_end(s);
+  if (start.x >= s.x[b]) {
+    const double to = std::clamp(start.y, s.lo.back(), s.hi.back());
+    return normalised_route({start, point{start.x, to}});
+  }
+  // The slab holding the start's x (the first with x[j] <= start.x < x[j + 1]).
+  const std::size_t j =
+      static_cast<std::size_t>(std::upper_bound(s.x.begin(), s.x.end(), start.x) - s.x.begin()) - 1;
+  return window_staircase(s, j, b - j, {start.x, start.y, start.y}).solve();
+}
+
+// P mirrored in x (x -> -x, exact), so that U_R becomes U_L.
+inline slabs mirrored(const slabs& s) {
+  slabs m;
+  m.x.assign(s.x.rbegin(), s.x.rend());
+  for (double& x : m.x) x = -x;
+  m.lo.assign(s.lo.rbegin(), s.lo.rend());
+  m.hi.assign(s.hi.rbegin(), s.hi.rend());
+  return m;
+}
+
+inline route mirrored(route r) {
+  for (point& p : r.points) p.x = -p.x;
+  return r;  // a reflection keeps every turn a turn: the route stays normalised
+}
+
+}  // namespace detail
+
+// An optimal route from `start` (fixed variant) under "rect" if the start sees all of P on one
+// side of it, that is lies in U_L = [x_min, A] x I_first or in U_R = [B, x_max] x I_last
+// (docs/optimal.md, Theorem 3); std::nullopt for other starts, for which nothing is proved yet.
+// The start must be a point of P (check_start checks that it is on the boundary).
+inline std::optional<route> optimal_route_rect_from(const slabs& s, point start) {
+  if (detail::in_left_box(s, start)) return detail::optimal_from_left_box(s, start);
+  const slabs m = detail::mirrored(s);
+  const point mirrored_start{-start.x, start.y};
+  if (detail::in_left_box(m, mirrored_start))
+    return detail::mirrored(detail::optimal_from_left_box(m, mirrored_start));
+  return std::nullopt;
 }
 
 }  // namespace orthowatch

@@ -35,7 +35,8 @@ inline constexpr const char* version = "0.1.0";
 // paper: the seed paper's method (docs/paper-algorithm.md). heuristic: the paper's route,
 // simplified while an exact coverage test allows (heuristic.hpp, docs/heuristic.md); best effort,
 // not optimal. optimal: fewest bends, then least length, over all routes (optimal.hpp,
-// docs/optimal.md); so far proved and implemented for "rect" without a start point only.
+// docs/optimal.md); so far proved and implemented for "rect", without a start point or from a
+// start that sees all of P on one side of it.
 enum class algorithm { paper, heuristic, optimal };
 
 inline const char* algorithm_name(algorithm a) {
@@ -123,9 +124,10 @@ inline std::vector<double> transposed(const double* xy, std::size_t n) {
   return yx;
 }
 
-// The y frame on the caller's raw vertices. A failure of the frame itself is reported in the
-// caller's coordinates, as a rectangle of the horizontal decomposition.
-inline route solve_y_frame(const double* xy, std::size_t n, const solve_options& options) {
+// The y frame's work: the route found on the transposed vertices, swapped back. A failure of the
+// frame itself is reported in the caller's coordinates, as a rectangle of the horizontal
+// decomposition.
+inline route solve_y_frame_swapped(const double* xy, std::size_t n, const solve_options& options) {
   const std::vector<double> yx = transposed(xy, n);
   const ring r = ring::from_xy(yx.data(), n);
   try {
@@ -137,6 +139,32 @@ inline route solve_y_frame(const double* xy, std::size_t n, const solve_options&
     throw not_path_polygon_error(e.vertex(), not_path_message(back, e.vertex(), "horizontal"),
                                  back);
   }
+}
+
+// Runs `solve` (which works on the transposed vertices) and reports a bad start point or a
+// self-intersection in the caller's coordinates: on those errors only, the check is redone on
+// the caller's own vertices.
+template <class Solve>
+auto in_caller_coordinates(const double* xy, std::size_t n, const std::optional<point>& start,
+                           Solve&& solve) -> decltype(solve()) {
+  try {
+    return solve();
+  } catch (const invalid_start_error&) {
+    check_start(ring::from_xy(xy, n), *start);
+    throw;
+  } catch (const invalid_polygon_error& e) {
+    if (e.which() != defect::self_intersection) throw;
+    const ring r = ring::from_xy(xy, n);
+    if (auto contact = find_self_contact(r)) throw self_intersection_error(r, *contact);
+    throw;
+  }
+}
+
+// The y frame on the caller's raw vertices. A failure of the frame itself is reported in the
+// caller's coordinates, as a rectangle of the horizontal decomposition.
+inline route solve_y_frame(const double* xy, std::size_t n, const solve_options& options) {
+  return in_caller_coordinates(xy, n, options.start,
+                               [&] { return solve_y_frame_swapped(xy, n, options); });
 }
 
 // y-monotone iff exactly two horizontal edges are local extrema in y (for a simple polygon: one
@@ -188,34 +216,66 @@ inline solution paper_solution(const double* xy, std::size_t n, const solve_opti
 }
 
 inline void check_optimal_applies(const solve_options& options) {
-  const std::string why = " so far (docs/optimal.md); use algorithm 'heuristic' or 'paper'";
   if (options.model != visibility::rect)
     throw invalid_argument_error("algorithm 'optimal' is proved and implemented for visibility "
-                                 "'rect' only" + why);
-  if (options.start)
-    throw invalid_argument_error("algorithm 'optimal' is proved and implemented without a "
-                                 "start point only" + why);
+                                 "'rect' only so far (docs/optimal.md); use algorithm "
+                                 "'heuristic' or 'paper'");
 }
 
-inline route optimal_in_y_frame(const double* xy, std::size_t n) {
-  const std::vector<double> yx = transposed(xy, n);
-  const ring r = ring::from_xy(yx.data(), n);
-  try {
-    return swapped(optimal_route_rect(decompose_x_monotone(r)));
-  } catch (const not_monotone_error& e) {
-    throw not_monotone_error(e.vertex(), "polygon is not y-monotone (orientation 'y'; vertex " +
-                                             std::to_string(e.vertex()) + ")");
-  }
+// Why a start point is refused: the theory (docs/optimal.md, Theorem 3) covers only starts that
+// see all of P on one side of them. In the caller's coordinates.
+inline invalid_argument_error start_not_proved(point start, const char* frames) {
+  return invalid_argument_error(
+      "algorithm 'optimal' with a start point is proved and implemented only for starts that see "
+      "all of P on one side of them (docs/optimal.md, Theorem 3: x <= A with y in the leftmost "
+      "column's interval, or x >= B with y in the rightmost column's, " + std::string(frames) +
+      "); start " + format_point(start) + " is not one of them; use algorithm 'heuristic' or "
+      "'paper'");
 }
 
-// Theorem 1 is about every route in P, so one monotone frame is enough: x when the polygon is
-// x-monotone, else y when it is y-monotone. Path polygons are not covered by the theory yet.
+// The optimal route in the x frame of ring r, from the start if there is one; std::nullopt when
+// the start is one Theorem 3 does not cover.
+inline std::optional<route> optimal_in_x_frame(const ring& r, const std::optional<point>& start) {
+  const slabs s = decompose_x_monotone(r);
+  if (!start) return optimal_route_rect(s);
+  check_start(r, *start);
+  return optimal_route_rect_from(s, *start);
+}
+
+inline std::optional<route> optimal_in_y_frame(const double* xy, std::size_t n,
+                                               const std::optional<point>& start) {
+  return in_caller_coordinates(xy, n, start, [&]() -> std::optional<route> {
+    const std::vector<double> yx = transposed(xy, n);
+    const ring r = ring::from_xy(yx.data(), n);
+    try {
+      std::optional<route> found = optimal_in_x_frame(r, swapped(start));
+      if (found) *found = swapped(std::move(*found));
+      return found;
+    } catch (const not_monotone_error& e) {
+      throw not_monotone_error(e.vertex(), "polygon is not y-monotone (orientation 'y'; vertex " +
+                                               std::to_string(e.vertex()) + ")");
+    }
+  });
+}
+
+// Theorems 1 and 3 are about every route in P, so one monotone frame is enough: x when the
+// polygon is x-monotone, else y when it is y-monotone. With a start point, a polygon monotone in
+// both is tried in the y frame too when the x frame's theorem does not cover the start. Path
+// polygons are not covered by the theory yet.
 inline solution optimal_solution(const double* xy, std::size_t n, const solve_options& options) {
   check_optimal_applies(options);
-  if (options.frame == orientation::y) return {optimal_in_y_frame(xy, n), orientation::y};
+  const std::optional<point>& start = options.start;
+  if (options.frame == orientation::y) {
+    std::optional<route> in_y = optimal_in_y_frame(xy, n, start);
+    if (!in_y) throw start_not_proved(*start, "in the y frame: x and y swapped");
+    return {std::move(*in_y), orientation::y};
+  }
   const ring r = ring::from_xy(xy, n);
   try {
-    return {optimal_route_rect(decompose_x_monotone(r)), orientation::x};
+    std::optional<route> in_x = optimal_in_x_frame(r, start);
+    if (in_x) return {std::move(*in_x), orientation::x};
+    if (options.frame == orientation::x || !is_y_monotone(r))
+      throw start_not_proved(*start, "A and B of the x frame");
   } catch (const not_monotone_error& e) {
     if (options.frame == orientation::x) throw;
     if (!is_y_monotone(r))
@@ -223,7 +283,9 @@ inline solution optimal_solution(const double* xy, std::size_t n, const solve_op
                                                "; nor is it y-monotone, and algorithm 'optimal' "
                                                "needs a polygon monotone in x or in y");
   }
-  return {optimal_in_y_frame(xy, n), orientation::y};
+  std::optional<route> in_y = optimal_in_y_frame(xy, n, start);
+  if (!in_y) throw start_not_proved(*start, "in the x frame or in the y frame");
+  return {std::move(*in_y), orientation::y};
 }
 
 }  // namespace detail

@@ -1,0 +1,212 @@
+"""algorithm="optimal" with a start point ("rect"; docs/optimal.md, Theorem 3).
+
+Theorem 3: a start s in U_L = [x_min, A] x I_first sees all of P left of it, and an optimal route
+from s is a staircase to the right into {B} x I_last (or one vertical segment from s into I_last
+when s.x >= B); a start in U_R = [B, x_max] x I_last is the mirror image. Other starts are
+refused (nothing is proved for them yet).
+
+- Against the exact brute force (tests/brute_optimal.py, which searches every route from s):
+  equal bends and exactly equal length at every boundary start in U_L or U_R of 2,000 generated
+  polygons of 1-8 slabs (3,000 of 1-10 slabs in the full sweep). The boxes are computed here
+  from tests/end_constraints.py, not by the solver.
+- Against an independent Dijkstra (``fixed_through_boxes`` in tests/normal_form.py: the best
+  route from s that meets both boxes, which for s in a box is Theorem 3's optimum) on larger
+  polygons, and in the y frame.
+- Never worse than the paper's or the heuristic's route from the same start.
+Every route is also checked by the exact CGAL verifier (conftest.py) and must start at s.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from fractions import Fraction
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+import orthowatch  # noqa: E402
+from brute_optimal import optimum  # noqa: E402
+from end_constraints import as_fraction_ring, columns  # noqa: E402
+from normal_form import fixed_through_boxes, funnel_ends  # noqa: E402
+from sweep import FULL, boundary_starts, exact_length  # noqa: E402
+
+N_POLYGONS = 3000 if FULL else 2000
+
+
+def box_of(polygon, start):
+    """"left" if the start lies in U_L, "right" if in U_R (and not U_L), else None."""
+    cols = columns(as_fraction_ring([tuple(map(float, p)) for p in polygon]))
+    A, B = funnel_ends(cols)
+    x, y = Fraction(start[0]), Fraction(start[1])
+    (lo_f, hi_f), (lo_l, hi_l) = cols[0][2:], cols[-1][2:]
+    if x <= A and lo_f <= y <= hi_f:
+        return "left"
+    if x >= B and lo_l <= y <= hi_l:
+        return "right"
+    return None
+
+
+def wall_starts(P):
+    """The midpoints of the leftmost and the rightmost vertical edge of an x-monotone polygon
+    (always in U_L and in U_R)."""
+    x = P[:, 0]
+    out = []
+    for wall in (x.min(), x.max()):
+        ys = P[x == wall, 1]
+        out.append((float(wall), float((ys.min() + ys.max()) / 2)))
+    return out
+
+
+def starts_of(P, seed):
+    """Boundary starts: the sweep's four (vertices, an edge midpoint, a quarter point), four
+    more from another draw, and the midpoints of the two end walls."""
+    return boundary_starts(P, seed, 4) + boundary_starts(P, seed + 1, 4) + wall_starts(P)
+
+
+def same_cost(route, expected) -> bool:
+    return (route.bends, exact_length(route.points)) == (expected[0], expected[1])
+
+
+@pytest.mark.parametrize("block", range(0, N_POLYGONS, 500))
+def test_optimal_from_a_start_equals_the_brute_force(block):
+    slabs = 10 if FULL else 8
+    seen = {"left": 0, "right": 0, "vertical": 0, "turns": 0}
+    for i in range(block, min(block + 500, N_POLYGONS)):
+        P = orthowatch.generate(slabs=1 + i % slabs, seed=830000 + i)
+        for s in starts_of(P, i):
+            box = box_of(P, s)
+            if box is None:
+                continue
+            route = orthowatch.solve(P, algorithm="optimal", start=s, orientation="x")
+            expected = optimum(P.tolist(), "rect", start=s)
+            assert tuple(route.points[0]) == s, (P.tolist(), s, route.points)
+            assert same_cost(route, expected), (P.tolist(), s, route.points, expected)
+            seen[box] += 1
+            seen["vertical" if len(route.points) <= 2 and route.bends == 0 else "turns"] += 1
+    # both boxes, the one-segment case and real staircases all occur
+    assert min(seen.values()) >= 50, seen
+
+
+def test_optimal_refuses_starts_that_see_neither_side():
+    refused = 0
+    for i in range(300):
+        P = orthowatch.generate(slabs=2 + i % 7, seed=840000 + i)
+        for s in starts_of(P, i):
+            if box_of(P, s) is not None:
+                continue
+            with pytest.raises(orthowatch.InvalidArgumentError, match="Theorem 3"):
+                orthowatch.solve(P, algorithm="optimal", start=s, orientation="x")
+            refused += 1
+    assert refused >= 300, refused
+
+
+def test_optimal_from_a_start_in_any_frame_equals_the_brute_force():
+    """orientation="auto" also tries the y frame, whose boxes differ: whatever it returns must be
+    the optimum, and it refuses only starts that no frame's theorem covers."""
+    answered = refused = 0
+    for i in range(400):
+        P = orthowatch.generate(slabs=2 + i % 6, seed=850000 + i)
+        for s in boundary_starts(P, i, 4):
+            try:
+                route = orthowatch.solve(P, algorithm="optimal", start=s)
+            except orthowatch.InvalidArgumentError:
+                assert box_of(P, s) is None
+                assert route_frames_differ(P) or box_of(P[:, ::-1], s[::-1]) is None
+                refused += 1
+                continue
+            assert tuple(route.points[0]) == s
+            assert same_cost(route, optimum(P.tolist(), "rect", start=s)), (P.tolist(), s)
+            answered += 1
+    assert answered >= 300 and refused >= 100, (answered, refused)
+
+
+def route_frames_differ(P) -> bool:
+    """True when P is not y-monotone, so the y frame's boxes do not apply."""
+    try:
+        orthowatch.solve(P, algorithm="optimal", orientation="y")
+    except orthowatch.NotMonotoneError:
+        return True
+    return False
+
+
+@pytest.mark.parametrize("n", [40, 120, 400])
+def test_optimal_from_a_start_equals_the_reference_on_larger_polygons(n):
+    checked = 0
+    for seed in range(10):
+        P = orthowatch.generate(n, seed=seed)
+        for s in starts_of(P, seed):
+            if box_of(P, s) is None:
+                continue
+            route = orthowatch.solve(P, algorithm="optimal", start=s, orientation="x")
+            expected = fixed_through_boxes(as_fraction_ring(P.tolist()), s)
+            assert tuple(route.points[0]) == s
+            assert same_cost(route, expected), (n, seed, s)
+            checked += 1
+    assert checked >= 20, checked
+
+
+def test_optimal_from_a_start_in_the_y_frame_equals_the_reference():
+    """Combs and snakes are y-monotone only: their boxes are those of the swapped polygon."""
+    checked = 0
+    for kind in ("comb", "snake"):
+        for n in (24, 60, 152):
+            P = orthowatch.generate(n, kind=kind, seed=n)
+            swapped = P[:, ::-1]
+            walls = [(x, y) for y, x in wall_starts(swapped)]
+            for s in boundary_starts(P, n, 4) + boundary_starts(P, n + 1, 4) + walls:
+                if box_of(swapped, s[::-1]) is None:
+                    with pytest.raises(orthowatch.InvalidArgumentError, match="Theorem 3"):
+                        orthowatch.solve(P, algorithm="optimal", start=s)
+                    continue
+                route = orthowatch.solve(P, algorithm="optimal", start=s)
+                assert route.orientation == "y" and tuple(route.points[0]) == s
+                expected = fixed_through_boxes(as_fraction_ring(swapped.tolist()), s[::-1])
+                assert same_cost(route, expected), (kind, n, s)
+                checked += 1
+    assert checked >= 10, checked
+
+
+def test_optimal_from_a_start_is_never_worse_than_paper_or_heuristic():
+    strictly = compared = 0
+    for seed in range(60):
+        P = orthowatch.generate(20 + 10 * (seed % 8), seed=seed)
+        for s in starts_of(P, seed):
+            if box_of(P, s) is None:
+                continue
+            best = orthowatch.solve(P, algorithm="optimal", start=s, orientation="x")
+            for algorithm in ("paper", "heuristic"):
+                other = orthowatch.solve(P, algorithm=algorithm, start=s, orientation="x")
+                key = lambda r: (r.bends, exact_length(r.points))  # noqa: E731
+                assert key(best) <= key(other), (seed, s, algorithm)
+                strictly += key(best) < key(other)
+                compared += 1
+    assert compared >= 100 and strictly >= compared // 4, (compared, strictly)
+
+
+def test_cli_runs_the_optimal_algorithm_from_a_start(tmp_path):
+    path = tmp_path / "z.json"
+    path.write_text(json.dumps({"vertices": [[0, 0], [2, 0], [2, 2], [3, 2], [3, 3], [1, 3],
+                                             [1, 1], [0, 1]]}))
+    cmd = [sys.executable, "-m", "orthowatch", "solve", str(path), "--algorithm", "optimal",
+           "--orientation", "x", "--json", "--start"]
+    out = subprocess.run(cmd + ["0", "0"], capture_output=True, text=True, check=True)
+    result = json.loads(out.stdout)
+    assert result["bends"] == 1 and result["length"] == 3.0
+    assert result["route"][0] == [0, 0]
+    bad = subprocess.run(cmd + ["1", "1.5"], capture_output=True, text=True)
+    assert bad.returncode == 2
+    assert len(bad.stderr.strip().splitlines()) == 1 and "Theorem 3" in bad.stderr
+
+
+def test_the_boxes_of_the_z_polygon():
+    """The worked example of docs/optimal.md, Theorem 3."""
+    Z = np.array([(0, 0), (2, 0), (2, 2), (3, 2), (3, 3), (1, 3), (1, 1), (0, 1)], dtype=float)
+    assert [box_of(Z, s) for s in [(0, 0), (1, 0), (3, 3), (1, 1.5)]] == [
+        "left", "left", "right", None]
+    route = orthowatch.solve(Z, algorithm="optimal", start=(0, 0), orientation="x")
+    assert route.points.tolist() == [[0, 0], [1, 0], [1, 2]]

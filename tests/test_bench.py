@@ -47,3 +47,4 @@ def test_bench_optimal_counts_add_up():
         longer = int(row[5])
         assert of == 6 and sum(by) == more and more + longer <= of
         assert float(row[10]) > 0 and float(row[11]) > 0  # optimal ms, ns/vertex
+        assert float(row[13]) > 0  # optimal from the wall, ms

@@ -19,7 +19,9 @@ x-monotone, ``generate(kind="snake")``) for n = 10^3 ... 10^6.
 ``python -m orthowatch.bench --optimal [--count C]`` prints, for n = 10^2 ... 10^7 and C generated
 polygons each (C / 5 from 10^5; "rect", no start), how often the paper's route has more bends
 than ``algorithm="optimal"`` (and how many more), how often it has as many bends but is longer
-(and the mean relative excess), and both C++ times with the optimum's time per vertex.
+(and the mean relative excess), and both C++ times with the optimum's time per vertex; and the
+time of ``algorithm="optimal"`` from the lowest vertex of the leftmost wall (a start that sees
+all of P on one side of it: docs/optimal.md, Theorem 3).
 
 ``python -m orthowatch.bench --verify`` prints instead, for n = 10^2 ... 10^5, the time of
 ``orthowatch.verify`` (exact, CGAL) on the paper's route under both models (target: <= 2 s at
@@ -35,7 +37,7 @@ import subprocess
 import sys
 import time
 from fractions import Fraction
-from typing import Callable, Dict, List
+from typing import Callable, Dict, List, Tuple
 
 import numpy as np
 
@@ -152,6 +154,12 @@ def _exact_length(points: np.ndarray) -> Fraction:
     return sum((abs(a[0] - b[0]) + abs(a[1] - b[1]) for a, b in zip(pts, pts[1:])), Fraction(0))
 
 
+def _wall_vertex(vertices: np.ndarray) -> Tuple[float, float]:
+    """The lowest vertex of the leftmost wall: a start in U_L (docs/optimal.md, Theorem 3)."""
+    x_min = vertices[:, 0].min()
+    return float(x_min), float(vertices[vertices[:, 0] == x_min, 1].min())
+
+
 def optimal_table(sizes: List[int], count: int) -> None:
     """The paper's route against the optimum ("rect", float variant) on generated polygons."""
     from . import _core
@@ -159,23 +167,26 @@ def optimal_table(sizes: List[int], count: int) -> None:
 
     print(f"orthowatch.bench --optimal: visibility=rect, no start; {count} generate(n) polygons "
           "per size (a fifth of that from 10^5 vertices); extra = paper - optimum; C++ core "
-          "time (mean)")
+          "time (mean); from wall: algorithm='optimal' from the lowest vertex of the leftmost "
+          "wall (Theorem 3)")
     print(f"{'n':>8} {'paper more bends':>17} {'extra bends: 1/2/3+':>20} "
           f"{'same bends, longer':>19} {'mean excess length':>19} {'optimal ms':>11} "
-          f"{'ns/vertex':>10} {'paper ms':>9}")
+          f"{'ns/vertex':>10} {'paper ms':>9} {'from wall ms':>13}")
     full_count = count
     for n in sizes:
         count = full_count if n < 10**5 else max(3, full_count // 5)
         more = longer = 0
         extra = [0, 0, 0]
         excess: List[float] = []
-        t_opt = t_paper = 0.0
+        t_opt = t_paper = t_wall = 0.0
         for seed in range(count):
             vertices = np.ascontiguousarray(generate(n - n % 2, seed=seed), np.float64)
             o_pts, o_bends, _, _, o_s = _core.solve_timed(vertices, "rect", "optimal", None, "x")
             p_pts, p_bends, _, _, p_s = _core.solve_timed(vertices, "rect", "paper", None, "x")
             t_opt += o_s
             t_paper += p_s
+            t_wall += _core.solve_timed(vertices, "rect", "optimal", _wall_vertex(vertices),
+                                        "x")[4]
             if p_bends > o_bends:
                 more += 1
                 extra[min(p_bends - o_bends, 3) - 1] += 1
@@ -187,7 +198,8 @@ def optimal_table(sizes: List[int], count: int) -> None:
         mean_excess = f"{100 * sum(excess) / len(excess):.3g} %" if excess else "-"
         print(f"{n:>8d} {more:>10d} of {count:<4d} {'/'.join(map(str, extra)):>20} "
               f"{longer:>12d} of {count:<4d} {mean_excess:>19} {t_opt / count * 1e3:>11.3f} "
-              f"{t_opt / count / n * 1e9:>10.1f} {t_paper / count * 1e3:>9.3f}", flush=True)
+              f"{t_opt / count / n * 1e9:>10.1f} {t_paper / count * 1e3:>9.3f} "
+              f"{t_wall / count * 1e3:>13.3f}", flush=True)
 
 
 def main(argv: List[str] | None = None) -> int:

@@ -19,9 +19,9 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from end_constraints import _column_at, _reach_left, _reach_right, columns
+from end_constraints import _column_at, _in_k, _reach_left, _reach_right, columns
 
-__all__ = ["staircase_from_route", "simplify", "targets", "eager_follower"]
+__all__ = ["staircase_from_route", "simplify", "targets", "eager_follower", "switch_staircases"]
 
 
 def _sgn(v) -> int:
@@ -442,3 +442,49 @@ def unimodal_from_route(ring, route):
     out = _unimodal_candidates_one_side(cols, route)
     mirrored = _unimodal_candidates_one_side(_mirror_columns(cols), _mirror_points(route))
     return out + [_mirror_points(c) for c in mirrored]
+
+
+# ------------------------------------------ "axis", float variant: switch staircases (Lemma 7)
+
+
+def _eager_from(cols, path, phi):
+    """The eager follower of a polyline whose column starts at phi >= path[0].x: the largest x
+    reached before the polyline began (Lemma 5 with that record)."""
+    lo, hi = _column_at(cols, phi)
+    out = [(phi, _clamp(path[0][1], lo, hi))]
+    for p, q in zip(path, path[1:]):
+        if p[1] == q[1]:
+            if q[0] > phi:  # the path passes the record column at height p.y, inside P there
+                out.append((q[0], p[1]))
+                phi = q[0]
+        else:
+            lo, hi = _column_at(cols, phi)
+            out.append((phi, _clamp(q[1], lo, hi)))
+    return out
+
+
+def _lazy_to(cols, path, lam):
+    """The lazy follower of a polyline whose column ends at lam <= path[-1].x (the smallest x
+    still to come after it): the eager follower of the reversed path mirrored in x."""
+    mirrored = _mirror_points(path[::-1])
+    return _mirror_points(_eager_from(_mirror_columns(cols), mirrored, -lam))[::-1]
+
+
+def switch_staircases(ring, route):
+    """The switch staircases of a route (docs/optimal.md, Lemma 7), as point lists.
+
+    For the route R in either direction and a vertex R(tau) such that the horizontal segment at
+    height y(tau) from lambda = min{x(t) : t >= tau} to phi = max{x(t) : t <= tau} lies in P:
+    the lazy follower of R up to tau, that segment, and the eager follower of R from tau.
+    Lemma 7: each lies in P, is x-monotone with R's x-extent, and has no more bends and no more
+    length than R. Whether one of them covers under "axis" is what is only measured."""
+    cols = columns(ring)
+    route = simplify(route)
+    out = []
+    for r in (route, route[::-1]):
+        for k in range(len(r)):
+            lam = min(p[0] for p in r[k:])
+            phi = max(p[0] for p in r[:k + 1])
+            if _in_k(cols, lam, phi, [r[k][1]]):
+                out.append(simplify(_lazy_to(cols, r[:k + 1], lam) + _eager_from(cols, r[k:], phi)))
+    return out

@@ -1,0 +1,89 @@
+"""Lemma 7 of docs/optimal.md ("axis", float variant): switch staircases, checked exactly.
+
+From a covering route R and a vertex R(tau) where the horizontal segment at height y(tau) from
+lambda = (smallest x still to come) to phi = (largest x reached so far) lies in P,
+tests/normal_form.py builds the switch staircase: the lazy follower of R up to tau, that
+segment, the eager follower from tau. Lemma 7 says every switch staircase lies in P, is
+x-monotone with R's x-extent, and has no more bends and no more length than R. That is checked
+here on random covering "axis" routes (U-turns included).
+
+Lemma 7 would prove Conjecture 3 (some optimal "axis" route is a staircase) if some switch
+staircase of every covering route covered. That is only measured (at least 99 % of the routes
+here), and it is false in general: the second test keeps a route none of whose switch
+staircases covers, although the polygon's optimum is a staircase.
+"""
+
+from __future__ import annotations
+
+import os
+import random
+import sys
+from fractions import Fraction as Fr
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+import orthowatch  # noqa: E402  (only the polygon generator)
+from brute_coverage import covers  # noqa: E402
+from brute_optimal import optimum, route_bends, route_length  # noqa: E402
+from end_constraints import as_fraction_ring, columns, covers_by_end_constraints, inside  # noqa: E402
+from normal_form import simplify, switch_staircases  # noqa: E402
+from sweep import FULL  # noqa: E402
+from test_normal_form import random_route  # noqa: E402
+
+N_POLYGONS = 600 if FULL else 150
+
+
+def _covering_axis_routes(seed):
+    rng = random.Random(seed)
+    for i in range(N_POLYGONS):
+        P = orthowatch.generate(slabs=1 + i % 8, seed=9100 + i).tolist()
+        ring = as_fraction_ring(P)
+        cols = columns(ring)
+        for _ in range(20):
+            R = random_route(rng, ring, cols, rng.randint(0, 12))
+            R = simplify([(Fr(x), Fr(y)) for x, y in R])
+            if covers_by_end_constraints(ring, R, "axis"):
+                yield P, ring, cols, R
+
+
+def test_lemma_7_switch_staircases_keep_bends_and_length():
+    routes = staircases = with_a_cover = 0
+    for P, ring, cols, R in _covering_axis_routes(5):
+        bends, length = route_bends(R), route_length(R)
+        a, b = min(p[0] for p in R), max(p[0] for p in R)
+        candidates = switch_staircases(ring, R)
+        for S in candidates:
+            xs = [p[0] for p in S]
+            assert inside(cols, S), (P, R, S)
+            assert xs == sorted(xs) and (xs[0], xs[-1]) == (a, b), (P, R, S)
+            assert route_bends(S) <= bends and route_length(S) <= length, (P, R, S)
+        covering = next((S for S in candidates if covers_by_end_constraints(ring, S, "axis")),
+                        None)
+        if covering is not None:
+            assert covers(P, covering, "axis"), (P, R, covering)  # the independent checker
+            with_a_cover += 1
+        routes += 1
+        staircases += len(candidates)
+    assert routes >= (4000 if FULL else 1000), routes
+    assert staircases >= 4 * routes, staircases
+    assert with_a_cover >= 0.99 * routes, (with_a_cover, routes)
+
+
+def test_switch_staircases_do_not_always_cover():
+    """R watches the rightmost column's low heights [1, 4) from x = 6.5 and x = 8 before it runs
+    to the left end, and its high heights (5, 6] from x = 8 after: every switch staircase moves
+    one of the two to the wrong end. The optimum is still a staircase: one horizontal segment
+    across P at height 4.5 (0 bends, against R's 8)."""
+    P = [(-3, 4), (5, 4), (5, 1), (10, 1), (10, 6), (8, 6), (8, 5), (3, 5), (3, 6), (2, 6),
+         (2, 5), (0, 5), (0, 6), (-3, 6)]
+    R = [(Fr(x), Fr(y)) for x, y in [
+        (6.5, 1), (6.5, 2.5), (8, 2.5), (8, 4.5), (-3, 4.5), (-3, 5.5), (-1.5, 5.5), (-1.5, 4.5),
+        (8, 4.5), (8, 6)]]
+    assert covers(P, R, "axis")
+    candidates = switch_staircases(as_fraction_ring(P), R)
+    assert len(candidates) >= 4
+    assert not any(covers(P, S, "axis") for S in candidates)
+    bends, length, best = optimum(P, "axis")
+    xs = [p[0] for p in best]
+    assert xs == sorted(xs) or xs == sorted(xs, reverse=True)
+    assert (bends, route_bends(R)) == (0, 8)

@@ -210,3 +210,21 @@ def test_the_boxes_of_the_z_polygon():
         "left", "left", "right", None]
     route = orthowatch.solve(Z, algorithm="optimal", start=(0, 0), orientation="x")
     assert route.points.tolist() == [[0, 0], [1, 0], [1, 2]]
+    with pytest.raises(orthowatch.InvalidArgumentError,
+                       match=r"\(1, 1.5\) lies in none of U_L = \[0, 2\] x \[0, 1\], "
+                             r"U_R = \[1, 3\] x \[2, 3\] \(x frame\)"):
+        orthowatch.solve(Z, algorithm="optimal", start=(1, 1.5), orientation="x")
+
+
+def test_a_refusal_in_the_y_frame_names_its_boxes_in_the_callers_coordinates():
+    """A comb with a spine [0, 2] x [0, 10] and two teeth to the right: in its y frame the rows
+    below y = 5 nest upwards and those above y = 6 downwards, so U_L = [0, 2] x [0, 5] and
+    U_R = [0, 2] x [6, 10] in the caller's coordinates. A start on a tooth is in neither."""
+    comb = [(0, 0), (2, 0), (2, 3), (19, 3), (19, 5), (2, 5), (2, 6), (21, 6), (21, 9), (2, 9),
+            (2, 10), (0, 10)]
+    with pytest.raises(orthowatch.InvalidArgumentError,
+                       match=r"\(10.5, 3\) lies in none of U_L = \[0, 2\] x \[0, 5\], "
+                             r"U_R = \[0, 2\] x \[6, 10\] \(y frame\)"):
+        orthowatch.solve(comb, algorithm="optimal", start=(10.5, 3))
+    route = orthowatch.solve(comb, algorithm="optimal", start=(0, 1))
+    assert route.orientation == "y" and route.points[0].tolist() == [0, 1]

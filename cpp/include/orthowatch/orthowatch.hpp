@@ -222,34 +222,45 @@ inline void check_optimal_applies(const solve_options& options) {
                                  "'heuristic' or 'paper'");
 }
 
-// Why a start point is refused: the theory (docs/optimal.md, Theorem 3) covers only starts that
-// see all of P on one side of them. In the caller's coordinates.
-inline invalid_argument_error start_not_proved(point start, const char* frames) {
-  return invalid_argument_error(
-      "algorithm 'optimal' with a start point is proved and implemented only for starts that see "
-      "all of P on one side of them (docs/optimal.md, Theorem 3: x <= A with y in the leftmost "
-      "column's interval, or x >= B with y in the rightmost column's, " + std::string(frames) +
-      "); start " + format_point(start) + " is not one of them; use algorithm 'heuristic' or "
-      "'paper'");
+// Theorem 3's boxes U_L and U_R of a frame's slabs, as text in the caller's coordinates
+// (`swap`: the slabs are those of the y frame, where x and y are swapped).
+inline std::string start_boxes(const slabs& s, bool swap) {
+  const double A = s.x[left_funnel_end(s)], B = s.x[right_funnel_end(s)];
+  auto box = [swap](double x0, double x1, double y0, double y1) {
+    const std::string xs = "[" + format_number(x0) + ", " + format_number(x1) + "]";
+    const std::string ys = "[" + format_number(y0) + ", " + format_number(y1) + "]";
+    return swap ? ys + " x " + xs : xs + " x " + ys;
+  };
+  return "U_L = " + box(s.x.front(), A, s.lo.front(), s.hi.front()) +
+         ", U_R = " + box(B, s.x.back(), s.lo.back(), s.hi.back()) +
+         (swap ? " (y frame)" : " (x frame)");
 }
 
-// The optimal route in the x frame of ring r, from the start if there is one; std::nullopt when
-// the start is one Theorem 3 does not cover.
-inline std::optional<route> optimal_in_x_frame(const ring& r, const std::optional<point>& start) {
+// The optimum in one frame, or, for a start that Theorem 3 does not cover, that frame's boxes.
+struct framed_optimum {
+  std::optional<route> path;
+  std::string boxes;
+};
+
+// The optimal route in the x frame of ring r, from the start if there is one.
+inline framed_optimum optimal_in_x_frame(const ring& r, const std::optional<point>& start,
+                                         bool swap = false) {
   const slabs s = decompose_x_monotone(r);
-  if (!start) return optimal_route_rect(s);
+  if (!start) return {optimal_route_rect(s), {}};
   check_start(r, *start);
-  return optimal_route_rect_from(s, *start);
+  std::optional<route> found = optimal_route_rect_from(s, *start);
+  if (found) return {std::move(found), {}};
+  return {std::nullopt, start_boxes(s, swap)};
 }
 
-inline std::optional<route> optimal_in_y_frame(const double* xy, std::size_t n,
-                                               const std::optional<point>& start) {
-  return in_caller_coordinates(xy, n, start, [&]() -> std::optional<route> {
+inline framed_optimum optimal_in_y_frame(const double* xy, std::size_t n,
+                                         const std::optional<point>& start) {
+  return in_caller_coordinates(xy, n, start, [&] {
     const std::vector<double> yx = transposed(xy, n);
     const ring r = ring::from_xy(yx.data(), n);
     try {
-      std::optional<route> found = optimal_in_x_frame(r, swapped(start));
-      if (found) *found = swapped(std::move(*found));
+      framed_optimum found = optimal_in_x_frame(r, swapped(start), true);
+      if (found.path) *found.path = swapped(std::move(*found.path));
       return found;
     } catch (const not_monotone_error& e) {
       throw not_monotone_error(e.vertex(), "polygon is not y-monotone (orientation 'y'; vertex " +
@@ -258,34 +269,42 @@ inline std::optional<route> optimal_in_y_frame(const double* xy, std::size_t n,
   });
 }
 
+// Why a start point is refused: Theorem 3 (docs/optimal.md) covers only starts in U_L or U_R,
+// the starts that see all of P on one side of them.
+inline invalid_argument_error start_not_proved(point start, const std::string& boxes) {
+  return invalid_argument_error(
+      "algorithm 'optimal' with a start point is proved and implemented only for starts that see "
+      "all of P on one side of them (docs/optimal.md, Theorem 3); start " + format_point(start) +
+      " lies in none of " + boxes + "; use algorithm 'heuristic' or 'paper'");
+}
+
 // Theorems 1 and 3 are about every route in P, so one monotone frame is enough: x when the
 // polygon is x-monotone, else y when it is y-monotone. With a start point, a polygon monotone in
-// both is tried in the y frame too when the x frame's theorem does not cover the start. Path
-// polygons are not covered by the theory yet.
+// both is tried in the y frame too when the x frame's boxes miss the start. Path polygons are
+// not covered by the theory yet.
 inline solution optimal_solution(const double* xy, std::size_t n, const solve_options& options) {
   check_optimal_applies(options);
   const std::optional<point>& start = options.start;
-  if (options.frame == orientation::y) {
-    std::optional<route> in_y = optimal_in_y_frame(xy, n, start);
-    if (!in_y) throw start_not_proved(*start, "in the y frame: x and y swapped");
-    return {std::move(*in_y), orientation::y};
+  std::string refused_in_x;
+  if (options.frame != orientation::y) {
+    const ring r = ring::from_xy(xy, n);
+    try {
+      framed_optimum in_x = optimal_in_x_frame(r, start);
+      if (in_x.path) return {std::move(*in_x.path), orientation::x};
+      if (options.frame == orientation::x || !is_y_monotone(r))
+        throw start_not_proved(*start, in_x.boxes);
+      refused_in_x = in_x.boxes + "; ";
+    } catch (const not_monotone_error& e) {
+      if (options.frame == orientation::x) throw;
+      if (!is_y_monotone(r))
+        throw not_monotone_error(e.vertex(), std::string(e.what()) +
+                                                 "; nor is it y-monotone, and algorithm "
+                                                 "'optimal' needs a polygon monotone in x or in y");
+    }
   }
-  const ring r = ring::from_xy(xy, n);
-  try {
-    std::optional<route> in_x = optimal_in_x_frame(r, start);
-    if (in_x) return {std::move(*in_x), orientation::x};
-    if (options.frame == orientation::x || !is_y_monotone(r))
-      throw start_not_proved(*start, "A and B of the x frame");
-  } catch (const not_monotone_error& e) {
-    if (options.frame == orientation::x) throw;
-    if (!is_y_monotone(r))
-      throw not_monotone_error(e.vertex(), std::string(e.what()) +
-                                               "; nor is it y-monotone, and algorithm 'optimal' "
-                                               "needs a polygon monotone in x or in y");
-  }
-  std::optional<route> in_y = optimal_in_y_frame(xy, n, start);
-  if (!in_y) throw start_not_proved(*start, "in the x frame or in the y frame");
-  return {std::move(*in_y), orientation::y};
+  framed_optimum in_y = optimal_in_y_frame(xy, n, start);
+  if (!in_y.path) throw start_not_proved(*start, refused_in_x + in_y.boxes);
+  return {std::move(*in_y.path), orientation::y};
 }
 
 }  // namespace detail

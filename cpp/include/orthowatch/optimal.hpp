@@ -318,6 +318,11 @@ inline bool in_left_box(const slabs& s, point start) {
          start.y <= s.hi.front();
 }
 
+// In U_R = [B, x_max] x I_last (it then sees all of P right of it)?
+inline bool in_right_box(const slabs& s, point start) {
+  return start.x >= s.x[right_funnel_end(s)] && s.lo.back() <= start.y && start.y <= s.hi.back();
+}
+
 // Theorem 3 for a start in U_L: past B, one vertical segment from the start into I_last (or
 // the start alone); otherwise the chain from {start.y} at start.x to {I_last} at B.
 inline route optimal_from_left_box(const slabs& s, point start) {
@@ -355,11 +360,9 @@ inline route mirrored(route r) {
 // The start must be a point of P (check_start checks that it is on the boundary).
 inline std::optional<route> optimal_route_rect_from(const slabs& s, point start) {
   if (detail::in_left_box(s, start)) return detail::optimal_from_left_box(s, start);
-  const slabs m = detail::mirrored(s);
-  const point mirrored_start{-start.x, start.y};
-  if (detail::in_left_box(m, mirrored_start))
-    return detail::mirrored(detail::optimal_from_left_box(m, mirrored_start));
-  return std::nullopt;
+  if (!detail::in_right_box(s, start)) return std::nullopt;
+  // The mirror image puts the start in U_L.
+  return detail::mirrored(detail::optimal_from_left_box(detail::mirrored(s), {-start.x, start.y}));
 }
 
 }  // namespace orthowatch

@@ -28,8 +28,8 @@ from brute_coverage import covers  # noqa: E402
 from brute_optimal import optimum, route_bends, route_length  # noqa: E402
 from end_constraints import as_fraction_ring, columns, inside  # noqa: E402
 from normal_form import (  # noqa: E402
-    _build, optimal_rect_fixed_unimodal, optimal_rect_float, staircase_from_route, targets,
-    witnesses)
+    _build, eager_follower, optimal_rect_fixed_unimodal, optimal_rect_float, simplify,
+    staircase_from_route, targets, witnesses)
 from sweep import FULL  # noqa: E402
 
 N_ROUTE_POLYGONS = 600 if FULL else 150
@@ -41,15 +41,17 @@ def _grid(values):
     return sorted(set(vals) | {(a + b) / 2 for a, b in zip(vals, vals[1:])})
 
 
-def random_route(rng, ring, cols, segments):
-    """A random connected route inside P on the doubled coordinate grid; consecutive moves
-    along the same axis (U-turns and extensions) occur with probability 0.15."""
+def random_route(rng, ring, cols, segments, start=None):
+    """A random connected route inside P on the doubled coordinate grid (from ``start`` if
+    given, a point of that grid); consecutive moves along the same axis (U-turns and
+    extensions) occur with probability 0.15."""
     GX = _grid(p[0] for p in ring)
     GY = _grid(p[1] for p in ring)
-    while True:
+    p = start
+    while p is None:
         p = (rng.choice(GX), rng.choice(GY))
-        if inside(cols, [p]):
-            break
+        if not inside(cols, [p]):
+            p = None
     route = [p]
     horizontal = rng.random() < 0.5
     for _ in range(segments):
@@ -218,3 +220,50 @@ def test_conjecture_2_fixed_routes_have_unimodal_replacements():
             break
     assert routes >= (4000 if FULL else 800), routes
     assert strictly >= routes // 3
+
+
+@pytest.mark.parametrize("visibility", ["rect", "axis"])
+def test_lemma_8_from_the_leftmost_wall_a_staircase_is_as_good(visibility):
+    """docs/optimal.md, Lemma 8: for a route R from a start s on the leftmost wall, the eager
+    follower of R is an x-monotone staircase from s with R's right end, no more bends, no more
+    length, and it covers P if R does (in both models: nothing lies left of s)."""
+    rng = random.Random(8)
+    routes = 0
+    for i in range(N_ROUTE_POLYGONS):
+        P = orthowatch.generate(slabs=1 + i % 8, seed=9200 + i).tolist()
+        ring = as_fraction_ring(P)
+        cols = columns(ring)
+        x0, _, lo, hi = cols[0]
+        for _ in range(20):
+            s = (x0, rng.choice(_grid([lo, hi])))
+            R = simplify(random_route(rng, ring, cols, rng.randint(0, 12), start=s))
+            if not covers(P, R, visibility):
+                continue
+            S = eager_follower(cols, R)
+            xs = [p[0] for p in S]
+            assert S[0] == s and xs == sorted(xs) and xs[-1] == max(p[0] for p in R), (P, R, S)
+            assert inside(cols, S), (P, R, S)
+            assert route_bends(S) <= route_bends(R) and route_length(S) <= route_length(R)
+            assert covers(P, S, visibility), (P, R, S)
+            routes += 1
+    assert routes >= (2000 if FULL else 500), routes
+
+
+@pytest.mark.parametrize("visibility", ["rect", "axis"])
+def test_lemma_8_needs_the_wall(visibility):
+    """From starts off the leftmost wall the same follower often loses coverage (by hand: 512 of
+    1,306 covering "rect" routes, 539 of 791 "axis" ones), so the coverage check above can
+    fail."""
+    rng = random.Random(8)
+    checked = lost = 0
+    for i in range(60):
+        P = orthowatch.generate(slabs=2 + i % 7, seed=9200 + i).tolist()
+        ring = as_fraction_ring(P)
+        cols = columns(ring)
+        for _ in range(20):
+            R = simplify(random_route(rng, ring, cols, rng.randint(0, 12)))
+            if R[0][0] == cols[0][0] or not covers(P, R, visibility):
+                continue
+            checked += 1
+            lost += not covers(P, eager_follower(cols, R), visibility)
+    assert checked >= 200 and lost >= checked // 5, (checked, lost)

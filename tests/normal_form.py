@@ -125,8 +125,14 @@ def eager_follower(cols, path):
     """The eager follower of a polyline (docs/optimal.md): its column is the largest x the path
     has reached so far; it rides the path's rightward moves at that record and otherwise copies
     the path's height clamped to P's section at its column."""
-    phi = path[0][0]
-    out = [path[0]]
+    return simplify(_eager_from(cols, path, path[0][0]))
+
+
+def _eager_from(cols, path, phi):
+    """The eager follower of a polyline whose column starts at phi >= path[0].x: the largest x
+    reached before the polyline began (phi = path[0].x: eager_follower)."""
+    lo, hi = _column_at(cols, phi)
+    out = [(phi, _clamp(path[0][1], lo, hi))]
     for p, q in zip(path, path[1:]):
         if p[1] == q[1]:  # horizontal piece: ride it past the record
             if q[0] > phi:
@@ -137,7 +143,7 @@ def eager_follower(cols, path):
         else:  # vertical piece at column p.x <= phi: copy it clamped to the section at phi
             lo, hi = _column_at(cols, phi)
             out.append((phi, _clamp(q[1], lo, hi)))
-    return simplify(out)
+    return out
 
 
 def _build(cols, route, w_left, w_right, a, b, left_ray=True):
@@ -447,22 +453,6 @@ def unimodal_from_route(ring, route):
 # ------------------------------------------ "axis", float variant: switch staircases (Lemma 7)
 
 
-def _eager_from(cols, path, phi):
-    """The eager follower of a polyline whose column starts at phi >= path[0].x: the largest x
-    reached before the polyline began (Lemma 5 with that record)."""
-    lo, hi = _column_at(cols, phi)
-    out = [(phi, _clamp(path[0][1], lo, hi))]
-    for p, q in zip(path, path[1:]):
-        if p[1] == q[1]:
-            if q[0] > phi:  # the path passes the record column at height p.y, inside P there
-                out.append((q[0], p[1]))
-                phi = q[0]
-        else:
-            lo, hi = _column_at(cols, phi)
-            out.append((phi, _clamp(q[1], lo, hi)))
-    return out
-
-
 def _lazy_to(cols, path, lam):
     """The lazy follower of a polyline whose column ends at lam <= path[-1].x (the smallest x
     still to come after it): the eager follower of the reversed path mirrored in x."""
@@ -486,5 +476,6 @@ def switch_staircases(ring, route):
             lam = min(p[0] for p in r[k:])
             phi = max(p[0] for p in r[:k + 1])
             if _in_k(cols, lam, phi, [r[k][1]]):
-                out.append(simplify(_lazy_to(cols, r[:k + 1], lam) + _eager_from(cols, r[k:], phi)))
+                head, tail = _lazy_to(cols, r[:k + 1], lam), _eager_from(cols, r[k:], phi)
+                out.append(simplify(head + tail))
     return out

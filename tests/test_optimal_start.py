@@ -68,14 +68,18 @@ def starts_of(P, seed):
     return boundary_starts(P, seed, 4) + boundary_starts(P, seed + 1, 4) + wall_starts(P)
 
 
+def cost(route):
+    return route.bends, exact_length(route.points)
+
+
 def same_cost(route, expected) -> bool:
-    return (route.bends, exact_length(route.points)) == (expected[0], expected[1])
+    return cost(route) == (expected[0], expected[1])
 
 
 @pytest.mark.parametrize("block", range(0, N_POLYGONS, 500))
 def test_optimal_from_a_start_equals_the_brute_force(block):
     slabs = 10 if FULL else 8
-    seen = {"left": 0, "right": 0, "vertical": 0, "turns": 0}
+    seen = {"left": 0, "right": 0, "no bend": 0, "bends": 0}
     for i in range(block, min(block + 500, N_POLYGONS)):
         P = orthowatch.generate(slabs=1 + i % slabs, seed=830000 + i)
         for s in starts_of(P, i):
@@ -87,8 +91,8 @@ def test_optimal_from_a_start_equals_the_brute_force(block):
             assert tuple(route.points[0]) == s, (P.tolist(), s, route.points)
             assert same_cost(route, expected), (P.tolist(), s, route.points, expected)
             seen[box] += 1
-            seen["vertical" if len(route.points) <= 2 and route.bends == 0 else "turns"] += 1
-    # both boxes, the one-segment case and real staircases all occur
+            seen["no bend" if route.bends == 0 else "bends"] += 1
+    # both boxes, single segments (Theorem 3 (1) among them) and real staircases all occur
     assert min(seen.values()) >= 50, seen
 
 
@@ -116,7 +120,7 @@ def test_optimal_from_a_start_in_any_frame_equals_the_brute_force():
                 route = orthowatch.solve(P, algorithm="optimal", start=s)
             except orthowatch.InvalidArgumentError:
                 assert box_of(P, s) is None
-                assert route_frames_differ(P) or box_of(P[:, ::-1], s[::-1]) is None
+                assert not_y_monotone(P) or box_of(P[:, ::-1], s[::-1]) is None
                 refused += 1
                 continue
             assert tuple(route.points[0]) == s
@@ -125,8 +129,8 @@ def test_optimal_from_a_start_in_any_frame_equals_the_brute_force():
     assert answered >= 300 and refused >= 100, (answered, refused)
 
 
-def route_frames_differ(P) -> bool:
-    """True when P is not y-monotone, so the y frame's boxes do not apply."""
+def not_y_monotone(P) -> bool:
+    """Is P not y-monotone (so that the y frame's boxes do not apply)?"""
     try:
         orthowatch.solve(P, algorithm="optimal", orientation="y")
     except orthowatch.NotMonotoneError:
@@ -181,9 +185,8 @@ def test_optimal_from_a_start_is_never_worse_than_paper_or_heuristic():
             best = orthowatch.solve(P, algorithm="optimal", start=s, orientation="x")
             for algorithm in ("paper", "heuristic"):
                 other = orthowatch.solve(P, algorithm=algorithm, start=s, orientation="x")
-                key = lambda r: (r.bends, exact_length(r.points))  # noqa: E731
-                assert key(best) <= key(other), (seed, s, algorithm)
-                strictly += key(best) < key(other)
+                assert cost(best) <= cost(other), (seed, s, algorithm)
+                strictly += cost(best) < cost(other)
                 compared += 1
     assert compared >= 100 and strictly >= compared // 4, (compared, strictly)
 

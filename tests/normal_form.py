@@ -450,7 +450,7 @@ def unimodal_from_route(ring, route):
     return out + [_mirror_points(c) for c in mirrored]
 
 
-# ------------------------------------------ "axis", float variant: switch staircases (Lemma 7)
+# ------------------------------------------ "axis", float variant: switch staircases (Lemma 8)
 
 
 def _lazy_to(cols, path, lam):
@@ -461,12 +461,12 @@ def _lazy_to(cols, path, lam):
 
 
 def switch_staircases(ring, route):
-    """The switch staircases of a route (docs/optimal.md, Lemma 7), as point lists.
+    """The switch staircases of a route (docs/optimal.md, Lemma 8), as point lists.
 
     For the route R in either direction and a vertex R(tau) such that the horizontal segment at
     height y(tau) from lambda = min{x(t) : t >= tau} to phi = max{x(t) : t <= tau} lies in P:
     the lazy follower of R up to tau, that segment, and the eager follower of R from tau.
-    Lemma 7: each lies in P, is x-monotone with R's x-extent, and has no more bends and no more
+    Lemma 8: each lies in P, is x-monotone with R's x-extent, and has no more bends and no more
     length than R. Whether one of them covers under "axis" is what is only measured."""
     cols = columns(ring)
     route = simplify(route)

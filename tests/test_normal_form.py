@@ -223,8 +223,8 @@ def test_conjecture_2_fixed_routes_have_unimodal_replacements():
 
 
 @pytest.mark.parametrize("visibility", ["rect", "axis"])
-def test_lemma_8_from_the_leftmost_wall_a_staircase_is_as_good(visibility):
-    """docs/optimal.md, Lemma 8: for a route R from a start s on the leftmost wall, the eager
+def test_lemma_7_from_the_leftmost_wall_a_staircase_is_as_good(visibility):
+    """docs/optimal.md, Lemma 7: for a route R from a start s on the leftmost wall, the eager
     follower of R is an x-monotone staircase from s with R's right end, no more bends, no more
     length, and it covers P if R does (in both models: nothing lies left of s)."""
     rng = random.Random(8)
@@ -250,7 +250,7 @@ def test_lemma_8_from_the_leftmost_wall_a_staircase_is_as_good(visibility):
 
 
 @pytest.mark.parametrize("visibility", ["rect", "axis"])
-def test_lemma_8_needs_the_wall(visibility):
+def test_lemma_7_needs_the_wall(visibility):
     """From starts off the leftmost wall the same follower often loses coverage (by hand: 512 of
     1,306 covering "rect" routes, 539 of 791 "axis" ones), so the coverage check above can
     fail."""

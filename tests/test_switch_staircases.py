@@ -1,13 +1,13 @@
-"""Lemma 7 of docs/optimal.md ("axis", float variant): switch staircases, checked exactly.
+"""Lemma 8 of docs/optimal.md ("axis", float variant): switch staircases, checked exactly.
 
 From a covering route R and a vertex R(tau) where the horizontal segment at height y(tau) from
 lambda = (smallest x still to come) to phi = (largest x reached so far) lies in P,
 tests/normal_form.py builds the switch staircase: the lazy follower of R up to tau, that
-segment, the eager follower from tau. Lemma 7 says every switch staircase lies in P, is
+segment, the eager follower from tau. Lemma 8 says every switch staircase lies in P, is
 x-monotone with R's x-extent, and has no more bends and no more length than R. That is checked
 here on random covering "axis" routes (U-turns included).
 
-Lemma 7 would prove Conjecture 3 (some optimal "axis" route is a staircase) if some switch
+Lemma 8 would prove Conjecture 3 (some optimal "axis" route is a staircase) if some switch
 staircase of every covering route covered. That is only measured (at least 99 % of the routes
 here), and it is false in general: the second test keeps a route none of whose switch
 staircases covers, although the polygon's optimum is a staircase.
@@ -46,7 +46,7 @@ def _covering_axis_routes(seed):
                 yield P, ring, cols, R
 
 
-def test_lemma_7_switch_staircases_keep_bends_and_length():
+def test_lemma_8_switch_staircases_keep_bends_and_length():
     routes = staircases = with_a_cover = 0
     for P, ring, cols, R in _covering_axis_routes(5):
         bends, length = route_bends(R), route_length(R)

@@ -1,6 +1,7 @@
 // algorithm::optimal (orthowatch/optimal.hpp): the issue's examples, worked out by hand with
-// docs/optimal.md, Corollary 1; random chains against the plain programme over every height;
-// coverage checked with covers.hpp; the unsupported cases.
+// docs/optimal.md, Corollary 1; random chains against the plain programme over every height,
+// without a start and from the end walls (Theorem 3); coverage checked with covers.hpp; the
+// unsupported cases.
 //
 // The chain programme asserts Theorem 2's claims (ii) and (iii) as it goes: keep them on here.
 #undef NDEBUG
@@ -111,13 +112,22 @@ bool inside(long z, const interval& i) { return i.first <= z && z <= i.second; }
 
 // Corollary 1 by its definitions, then the plain programme: the best (bends, length) at every
 // height of every column, a change costing 2 bends (1 next to a window) and its distance.
-cost plain_optimum(const std::vector<interval>& cols) {
-  auto nests = [](const interval& in, const interval& out) {
-    return out.first <= in.first && in.second <= out.second;
-  };
-  std::size_t a = 1, b = cols.size() - 1;  // slab boundaries A and B
-  while (a < cols.size() && nests(cols[a - 1], cols[a])) ++a;
+bool nests(const interval& in, const interval& out) {
+  return out.first <= in.first && in.second <= out.second;
+}
+
+// The slab boundary B of Corollary 1 (the columns right of it nest towards the right end).
+std::size_t right_end(const std::vector<interval>& cols) {
+  std::size_t b = cols.size() - 1;
   while (b > 0 && nests(cols[b], cols[b - 1])) --b;
+  return b;
+}
+
+cost chain_optimum(const std::vector<interval>& chain);
+
+cost plain_optimum(const std::vector<interval>& cols) {
+  std::size_t a = 1, b = right_end(cols);  // slab boundaries A and B
+  while (a < cols.size() && nests(cols[a - 1], cols[a])) ++a;
   const interval first = cols.front(), last = cols.back();
   if (a >= b) {
     const long gap = std::max({0L, first.first - last.second, last.first - first.second});
@@ -126,6 +136,28 @@ cost plain_optimum(const std::vector<interval>& cols) {
   std::vector<interval> chain{first};
   chain.insert(chain.end(), cols.begin() + long(a), cols.begin() + long(b));
   chain.push_back(last);
+  cost best = chain_optimum(chain);
+  best.second += long(b - a);  // the horizontal length B - A
+  return best;
+}
+
+// Theorem 3 by its statement for a start (0, y) on the leftmost wall: past B a vertical into
+// I_last, else the plain programme on the chain {y}, the columns left of B, {I_last}.
+cost plain_optimum_from_wall(const std::vector<interval>& cols, long y) {
+  const std::size_t b = right_end(cols);
+  const interval last = cols.back();
+  if (b == 0) return {0, std::max({0L, last.first - y, y - last.second})};
+  std::vector<interval> chain{{y, y}};
+  chain.insert(chain.end(), cols.begin(), cols.begin() + long(b));
+  chain.push_back(last);
+  cost best = chain_optimum(chain);
+  best.second += long(b);  // the horizontal length B - 0
+  return best;
+}
+
+// The plain programme: the best (bends, length) at every height of every column of the chain.
+cost chain_optimum(const std::vector<interval>& chain) {
+  const interval first = chain.front();
   std::vector<long> heights;
   for (const interval& i : chain) heights.insert(heights.end(), {i.first, i.second});
   std::sort(heights.begin(), heights.end());
@@ -147,9 +179,7 @@ cost plain_optimum(const std::vector<interval>& cols) {
     }
     f = std::move(g);
   }
-  cost best = *std::min_element(f.begin(), f.end());
-  best.second += long(b - a);  // the horizontal length B - A
-  return best;
+  return *std::min_element(f.begin(), f.end());
 }
 
 }  // namespace
@@ -178,6 +208,48 @@ TEST_CASE("random chains: the chain programme equals the plain programme over ev
   int kinds = 0;
   for (int n : bends_seen) kinds += n > 0;
   CHECK(kinds >= 4);  // not only the easy 0-bend chains
+}
+
+TEST_CASE("random chains from a wall: Theorem 3 equals the plain programme from the start") {
+  std::mt19937 rng(11);
+  int left_turns = 0, right_turns = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const long span = std::vector<long>{4, 12, 200}[trial % 3];
+    const long width = std::vector<long>{2, 6, 120}[trial % 3];
+    std::vector<interval> cols;
+    const std::size_t k = 2 + rng() % 30;
+    while (cols.size() < k) {
+      const long lo = long(rng() % (span + 1)), hi = lo + 1 + long(rng() % width);
+      if (cols.empty() || (lo < cols.back().second && hi > cols.back().first))
+        cols.push_back({lo, hi});
+    }
+    const auto p = polygon_of(cols);
+    orthowatch::solve_options o;
+    o.method = orthowatch::algorithm::optimal;
+    o.frame = orthowatch::orientation::x;
+    // A point of the leftmost wall, and its mirror image on the rightmost wall (U_R).
+    const long y = cols.front().first + long(rng() % (cols.front().second - cols.front().first + 1));
+    o.start = point{0, double(y)};
+    const auto from_left = orthowatch::solve(p.data(), p.size() / 2, o);
+    const cost want = plain_optimum_from_wall(cols, y);
+    REQUIRE(from_left.points.front() == *o.start);
+    REQUIRE(long(from_left.bends()) == want.first);
+    REQUIRE(from_left.length() == double(want.second));
+    REQUIRE(covers(p, from_left));
+    left_turns += from_left.bends() > 0;
+    std::vector<interval> mirrored(cols.rbegin(), cols.rend());
+    const long z = cols.back().first + long(rng() % (cols.back().second - cols.back().first + 1));
+    o.start = point{double(k), double(z)};
+    const auto from_right = orthowatch::solve(p.data(), p.size() / 2, o);
+    const cost mirror_want = plain_optimum_from_wall(mirrored, z);
+    REQUIRE(from_right.points.front() == *o.start);
+    REQUIRE(long(from_right.bends()) == mirror_want.first);
+    REQUIRE(from_right.length() == double(mirror_want.second));
+    REQUIRE(covers(p, from_right));
+    right_turns += from_right.bends() > 0;
+  }
+  CHECK(left_turns >= 100);  // real staircases, not only single segments
+  CHECK(right_turns >= 100);
 }
 
 TEST_CASE("a y-monotone polygon that is not x-monotone is solved in the y frame") {

@@ -39,7 +39,7 @@ N_POLYGONS = 3000 if FULL else 2000
 
 
 def box_of(polygon, start):
-    """"left" if the start lies in U_L, "right" if in U_R (and not U_L), else None."""
+    """Which box of Theorem 3 holds the start: "left" (U_L), "right" (U_R, not U_L) or None."""
     cols = columns(as_fraction_ring([tuple(map(float, p)) for p in polygon]))
     A, B = funnel_ends(cols)
     x, y = Fraction(start[0]), Fraction(start[1])

@@ -29,6 +29,7 @@
 #include <cassert>
 #include <cstddef>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "detail/exact_sum.hpp"
@@ -125,38 +126,32 @@ struct chain_start {
   double x, lo, hi;
 };
 
-class window_staircase {
- public:
-  // The chain from `start` through slabs first..first+count-1 into {I_last} at x[first + count].
-  window_staircase(const slabs& s, std::size_t first, std::size_t count, chain_start start)
-      : s_(s), first_(first), count_(count), start_(start) {}
-
-  route solve() {
-    const std::size_t last = count_ + 1;  // the virtual column {I_last}
+// The state of the chain programme as it moves left to right: the flat entry, the six slots and
+// the step records. window_staircase reads it at the last column; the "axis" wall solver
+// (optimal_axis.hpp) reads it at every column.
+class chain_state {
+ protected:
+  // Column 0, the virtual first column, holds [lo, hi].
+  void begin(double lo, double hi) {
     steps_.push_back(chain_step{0, no_record, 0.0});  // record 0: the flat entry
-    flat_lo_ = lo(0);
-    flat_hi_ = hi(0);
-    for (std::size_t t = 1; t <= last; ++t) {
-      const chain_source src = lowest_source();
-      const int bends = src.bends + ((t == 1 || t == last) ? 1 : 2);
-      clamp_all(lo(t), hi(t));
-      if (t == last) return finish(src, bends);
-      push(src, bends, t, true);
-      push(src, bends, t, false);
-    }
-    return route{};  // not reached: the loop returns at the last column
+    flat_lo_ = lo;
+    flat_hi_ = hi;
   }
 
- private:
-  double lo(std::size_t c) const {
-    if (c == 0) return start_.lo;
-    if (c == count_ + 1) return s_.lo.back();
-    return s_.lo[first_ + c - 1];
-  }
-  double hi(std::size_t c) const {
-    if (c == 0) return start_.hi;
-    if (c == count_ + 1) return s_.hi.back();
-    return s_.hi[first_ + c - 1];
+  // Moves to column t with interval [l, u]; a change of height into it costs `step` bends.
+  // Returns the source of the changes into t (the lowest bend count of column t - 1) and their
+  // bend count. With `add_changes` false (the last column of window_staircase) only the
+  // entries are restricted.
+  std::pair<chain_source, int> advance(std::size_t t, double l, double u, int step,
+                                       bool add_changes = true) {
+    const chain_source src = lowest_source();
+    const int bends = src.bends + step;
+    clamp_all(l, u);
+    if (add_changes) {
+      push(src, bends, t, true, l, u);
+      push(src, bends, t, false, l, u);
+    }
+    return {src, bends};
   }
 
   bool flat_alive() const { return flat_lo_ <= flat_hi_; }
@@ -201,11 +196,10 @@ class window_staircase {
     for (chain_entry& e : entries_) e.clamp(l, u);
   }
 
-  // The entry of the change into column t on one side of J: up holds [max(q, l_t), u_t], down
-  // [l_t, min(p, u_t)]. It replaces a live entry of its slot (Theorem 2 (iii): that one has the
+  // The entry of the change into column t on one side of J: up holds [max(q, l), u], down
+  // [l, min(p, u)]. It replaces a live entry of its slot (Theorem 2 (iii): that one has the
   // same bend count, the same end facing J and the same length line, and fewer heights).
-  void push(const chain_source& src, int bends, std::size_t t, bool up) {
-    const double l = lo(t), u = hi(t);
+  void push(const chain_source& src, int bends, std::size_t t, bool up, double l, double u) {
     chain_entry e;
     e.alive = true;
     e.up = up;
@@ -230,6 +224,58 @@ class window_staircase {
       h = steps_[r].from;
     }
     return out;
+  }
+
+  // The height per chain column 0..t - 1 of the route that ends in column `column`..t - 1 at
+  // height h, having changed into `column` from height `from` of step record `record` (for the
+  // flat entry: column 0 and record no_record, h the flat height).
+  std::vector<double> heights(std::size_t t, std::size_t record, std::size_t column, double from,
+                              double h) const {
+    std::vector<double> z(t);
+    std::size_t upto = t;  // heights of columns [column, upto) are still to be set
+    for (std::size_t c = column; c < upto; ++c) z[c] = h;
+    upto = column;
+    h = from;
+    for (std::size_t r = record; r != no_record; r = steps_[r].source) {
+      const chain_step& st = steps_[r];
+      for (std::size_t c = st.column; c < upto; ++c) z[c] = h;
+      upto = st.column;
+      h = st.from;
+    }
+    return z;
+  }
+
+  double flat_lo_ = 0.0, flat_hi_ = 0.0;
+  std::array<chain_entry, 6> entries_;
+  std::vector<chain_step> steps_;  // step records of the entries used as sources
+};
+
+class window_staircase : chain_state {
+ public:
+  // The chain from `start` through slabs first..first+count-1 into {I_last} at x[first + count].
+  window_staircase(const slabs& s, std::size_t first, std::size_t count, chain_start start)
+      : s_(s), first_(first), count_(count), start_(start) {}
+
+  route solve() {
+    const std::size_t last = count_ + 1;  // the virtual column {I_last}
+    begin(lo(0), hi(0));
+    for (std::size_t t = 1; t <= last; ++t) {
+      const auto [src, bends] = advance(t, lo(t), hi(t), (t == 1 || t == last) ? 1 : 2, t < last);
+      if (t == last) return finish(src, bends);
+    }
+    return route{};  // not reached: the loop returns at the last column
+  }
+
+ private:
+  double lo(std::size_t c) const {
+    if (c == 0) return start_.lo;
+    if (c == count_ + 1) return s_.lo.back();
+    return s_.lo[first_ + c - 1];
+  }
+  double hi(std::size_t c) const {
+    if (c == 0) return start_.hi;
+    if (c == count_ + 1) return s_.hi.back();
+    return s_.hi[first_ + c - 1];
   }
 
   // The best route into {I_last}: a live entry at its height nearest its source, the flat
@@ -295,9 +341,6 @@ class window_staircase {
   const slabs& s_;
   std::size_t first_, count_;
   chain_start start_;
-  double flat_lo_ = 0.0, flat_hi_ = 0.0;
-  std::array<chain_entry, 6> entries_;
-  std::vector<chain_step> steps_;    // step records of the entries used as sources
 };
 
 }  // namespace detail

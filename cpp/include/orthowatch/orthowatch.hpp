@@ -18,6 +18,7 @@
 #include "errors.hpp"
 #include "heuristic.hpp"
 #include "optimal.hpp"
+#include "optimal_axis.hpp"
 #include "paper.hpp"
 #include "path.hpp"
 #include "polygon.hpp"
@@ -35,8 +36,9 @@ inline constexpr const char* version = "0.1.0";
 // paper: the seed paper's method (docs/paper-algorithm.md). heuristic: the paper's route,
 // simplified while an exact coverage test allows (heuristic.hpp, docs/heuristic.md); best effort,
 // not optimal. optimal: fewest bends, then least length, over all routes (optimal.hpp,
-// docs/optimal.md); so far proved and implemented for "rect", without a start point or from a
-// start that sees all of P on one side of it.
+// optimal_axis.hpp, docs/optimal.md); so far proved and implemented for "rect", without a start
+// point or from a start that sees all of P on one side of it, and for "axis" from a start on an
+// end wall.
 enum class algorithm { paper, heuristic, optimal };
 
 inline const char* algorithm_name(algorithm a) {
@@ -216,10 +218,16 @@ inline solution paper_solution(const double* xy, std::size_t n, const solve_opti
 }
 
 inline void check_optimal_applies(const solve_options& options) {
-  if (options.model != visibility::rect)
-    throw invalid_argument_error("algorithm 'optimal' is proved and implemented for visibility "
-                                 "'rect' only so far (docs/optimal.md); use algorithm "
-                                 "'heuristic' or 'paper'");
+  if (options.model == visibility::axis && !options.start)
+    throw invalid_argument_error(
+        "algorithm 'optimal' under visibility 'axis' is proved and implemented only for a start "
+        "point on an end wall so far (docs/optimal.md, Theorem 4); without a start point use "
+        "algorithm 'heuristic' or 'paper'");
+}
+
+// The interval [lo, hi] as text.
+inline std::string interval_text(double lo, double hi) {
+  return "[" + format_number(lo) + ", " + format_number(hi) + "]";
 }
 
 // Theorem 3's boxes U_L and U_R of a frame's slabs, as text in the caller's coordinates
@@ -227,8 +235,7 @@ inline void check_optimal_applies(const solve_options& options) {
 inline std::string start_boxes(const slabs& s, bool swap) {
   const double A = s.x[left_funnel_end(s)], B = s.x[right_funnel_end(s)];
   auto box = [swap](double x0, double x1, double y0, double y1) {
-    const std::string xs = "[" + format_number(x0) + ", " + format_number(x1) + "]";
-    const std::string ys = "[" + format_number(y0) + ", " + format_number(y1) + "]";
+    const std::string xs = interval_text(x0, x1), ys = interval_text(y0, y1);
     return swap ? ys + " x " + xs : xs + " x " + ys;
   };
   return "U_L = " + box(s.x.front(), A, s.lo.front(), s.hi.front()) +
@@ -236,30 +243,43 @@ inline std::string start_boxes(const slabs& s, bool swap) {
          (swap ? " (y frame)" : " (x frame)");
 }
 
-// The optimum in one frame, or, for a start that Theorem 3 does not cover, that frame's boxes.
+// Theorem 4's starts under "axis": the two end walls of a frame's slabs, as text in the
+// caller's coordinates.
+inline std::string start_walls(const slabs& s, bool swap) {
+  auto wall = [swap](double x, double y0, double y1) {
+    const std::string xs = "{" + format_number(x) + "}", ys = interval_text(y0, y1);
+    return swap ? ys + " x " + xs : xs + " x " + ys;
+  };
+  return wall(s.x.front(), s.lo.front(), s.hi.front()) + ", " +
+         wall(s.x.back(), s.lo.back(), s.hi.back()) + (swap ? " (y frame)" : " (x frame)");
+}
+
+// The optimum in one frame, or, for a start that the theorems do not cover, what they cover
+// in that frame (Theorem 3's boxes, Theorem 4's walls).
 struct framed_optimum {
   std::optional<route> path;
-  std::string boxes;
+  std::string covered;
 };
 
 // The optimal route in the x frame of ring r, from the start if there is one.
 inline framed_optimum optimal_in_x_frame(const ring& r, const std::optional<point>& start,
-                                         bool swap = false) {
+                                         visibility model, bool swap = false) {
   const slabs s = decompose_x_monotone(r);
-  if (!start) return {optimal_route_rect(s), {}};
+  if (!start) return {optimal_route_rect(s), {}};  // "axis" without a start is refused before
   check_start(r, *start);
-  std::optional<route> found = optimal_route_rect_from(s, *start);
+  std::optional<route> found = model == visibility::rect ? optimal_route_rect_from(s, *start)
+                                                         : optimal_route_axis_from(s, *start);
   if (found) return {std::move(found), {}};
-  return {std::nullopt, start_boxes(s, swap)};
+  return {std::nullopt, model == visibility::rect ? start_boxes(s, swap) : start_walls(s, swap)};
 }
 
 inline framed_optimum optimal_in_y_frame(const double* xy, std::size_t n,
-                                         const std::optional<point>& start) {
+                                         const std::optional<point>& start, visibility model) {
   return in_caller_coordinates(xy, n, start, [&] {
     const std::vector<double> yx = transposed(xy, n);
     const ring r = ring::from_xy(yx.data(), n);
     try {
-      framed_optimum found = optimal_in_x_frame(r, swapped(start), true);
+      framed_optimum found = optimal_in_x_frame(r, swapped(start), model, true);
       if (found.path) *found.path = swapped(std::move(*found.path));
       return found;
     } catch (const not_monotone_error& e) {
@@ -269,19 +289,27 @@ inline framed_optimum optimal_in_y_frame(const double* xy, std::size_t n,
   });
 }
 
-// Why a start point is refused: Theorem 3 (docs/optimal.md) covers only starts in U_L or U_R,
-// the starts that see all of P on one side of them.
-inline invalid_argument_error start_not_proved(point start, const std::string& boxes) {
+// Why a start point is refused: under "rect" Theorem 3 (docs/optimal.md) covers only starts in
+// U_L or U_R, the starts that see all of P on one side of them; under "axis" Theorem 4 covers
+// only starts on an end wall.
+inline invalid_argument_error start_not_proved(point start, visibility model,
+                                               const std::string& covered) {
+  if (model == visibility::axis)
+    return invalid_argument_error(
+        "algorithm 'optimal' under visibility 'axis' with a start point is proved and implemented "
+        "only for starts on an end wall (docs/optimal.md, Theorem 4); start " +
+        format_point(start) + " lies on neither of " + covered +
+        "; use algorithm 'heuristic' or 'paper'");
   return invalid_argument_error(
       "algorithm 'optimal' with a start point is proved and implemented only for starts that see "
       "all of P on one side of them (docs/optimal.md, Theorem 3); start " + format_point(start) +
-      " lies in none of " + boxes + "; use algorithm 'heuristic' or 'paper'");
+      " lies in none of " + covered + "; use algorithm 'heuristic' or 'paper'");
 }
 
-// Theorems 1 and 3 are about every route in P, so one monotone frame is enough: x when the
+// Theorems 1, 3 and 4 are about every route in P, so one monotone frame is enough: x when the
 // polygon is x-monotone, else y when it is y-monotone. With a start point, a polygon monotone in
-// both is tried in the y frame too when the x frame's boxes miss the start. Path polygons are
-// not covered by the theory yet.
+// both is tried in the y frame too when the x frame's theorem does not cover the start. Path
+// polygons are not covered by the theory yet.
 inline solution optimal_solution(const double* xy, std::size_t n, const solve_options& options) {
   check_optimal_applies(options);
   const std::optional<point>& start = options.start;
@@ -289,11 +317,11 @@ inline solution optimal_solution(const double* xy, std::size_t n, const solve_op
   if (options.frame != orientation::y) {
     const ring r = ring::from_xy(xy, n);
     try {
-      framed_optimum in_x = optimal_in_x_frame(r, start);
+      framed_optimum in_x = optimal_in_x_frame(r, start, options.model);
       if (in_x.path) return {std::move(*in_x.path), orientation::x};
       if (options.frame == orientation::x || !is_y_monotone(r))
-        throw start_not_proved(*start, in_x.boxes);
-      refused_in_x = in_x.boxes + "; ";
+        throw start_not_proved(*start, options.model, in_x.covered);
+      refused_in_x = in_x.covered + "; ";
     } catch (const not_monotone_error& e) {
       if (options.frame == orientation::x) throw;
       if (!is_y_monotone(r))
@@ -302,8 +330,8 @@ inline solution optimal_solution(const double* xy, std::size_t n, const solve_op
                                                  "'optimal' needs a polygon monotone in x or in y");
     }
   }
-  framed_optimum in_y = optimal_in_y_frame(xy, n, start);
-  if (!in_y.path) throw start_not_proved(*start, refused_in_x + in_y.boxes);
+  framed_optimum in_y = optimal_in_y_frame(xy, n, start, options.model);
+  if (!in_y.path) throw start_not_proved(*start, options.model, refused_in_x + in_y.covered);
   return {std::move(*in_y.path), orientation::y};
 }
 

@@ -183,6 +183,17 @@ class exact_sum {
     }
   }
 
+  // The sum as a double, if it is held exactly in one (the fast form): then `out` is set.
+  bool exact_double(double& out) const {
+    if (fast_) out = sum_;
+    return fast_;
+  }
+
+  // Adds |b - a| to the double `sum` if that is exact; else leaves it and says false. A caller
+  // that keeps many short sums can stay in doubles this way and build an exact_sum only when
+  // this fails.
+  static bool add_distance_exactly(double& sum, double a, double b) { return fast_step(sum, a, b); }
+
   int sign() const {
     if (fast_) return sum_ > 0 ? 1 : (sum_ < 0 ? -1 : 0);
     if (limb_[limbs - 1] >> 63) return -1;

@@ -39,12 +39,17 @@ def test_bench_optimal_counts_add_up():
          "--count", "6"],
         check=True, capture_output=True, text=True,
     ).stdout.splitlines()
-    rows = [line.split() for line in out[2:]]
-    assert [int(r[0]) for r in rows] == [100, 1000]
-    for row in rows:
-        more, of = int(row[1]), int(row[3])
-        by = [int(v) for v in row[4].split("/")]
-        longer = int(row[5])
-        assert of == 6 and sum(by) == more and more + longer <= of
-        assert float(row[10]) > 0 and float(row[11]) > 0  # optimal ms, ns/vertex
-        assert float(row[13]) > 0  # optimal from the wall, ms
+    # Two tables: "rect" without a start (two title lines, then a row per size), then "axis"
+    # from the leftmost wall.
+    rect_rows = [line.split() for line in out[2:4]]
+    axis_rows = [line.split() for line in out[6:8]]
+    assert "visibility=axis" in out[4] and len(out) == 8
+    for rows in (rect_rows, axis_rows):
+        assert [int(r[0]) for r in rows] == [100, 1000]
+        for row in rows:
+            more, of = int(row[1]), int(row[3])
+            by = [int(v) for v in row[4].split("/")]
+            longer = int(row[5])
+            assert of == 6 and sum(by) == more and more + longer <= of
+            assert float(row[10]) > 0 and float(row[11]) > 0  # optimal ms, ns/vertex
+    assert all(float(row[13]) > 0 for row in rect_rows)  # optimal from the wall, ms

@@ -291,6 +291,48 @@ TEST_CASE("Theorem 3: a start that sees all of P on one side of it") {
   CHECK(covers(z, vertical));
 }
 
+TEST_CASE("Theorem 4: \"axis\" from a start on an end wall") {
+  // Z: columns [0, 1] x [0, 1], [1, 2] x [0, 3], [2, 3] x [2, 3].
+  const auto z = test::flat({{0, 0}, {2, 0}, {2, 2}, {3, 2}, {3, 3}, {1, 3}, {1, 1}, {0, 1}});
+  orthowatch::solve_options o;
+  o.method = orthowatch::algorithm::optimal;
+  o.model = visibility::axis;
+  o.frame = orthowatch::orientation::x;
+  auto axis_covers = [](const std::vector<double>& xy, const orthowatch::route& r) {
+    const auto ring = orthowatch::ring::from_xy(xy.data(), xy.size() / 2);
+    return orthowatch::covers(ring, r.points, visibility::axis);
+  };
+  // From (0, 0): the end b = 1 has R = [0, 3]; tail (i) sweeps it at x = 1 from y = 0.
+  o.start = point{0, 0};
+  const auto corner = orthowatch::solve(z.data(), 8, o);
+  CHECK(corner.points == std::vector<point>{{0, 0}, {1, 0}, {1, 3}});
+  CHECK(axis_covers(z, corner));
+  // From (0, 0.5) a sweep at x = 1 would need a U-turn; the end b = 2 (R = [2, 3], due from
+  // x = 1) costs one bend: along y = 0.5 to x = 2, then up to 3.
+  o.start = point{0, 0.5};
+  const auto middle = orthowatch::solve(z.data(), 8, o);
+  CHECK(middle.points == std::vector<point>{{0, 0.5}, {2, 0.5}, {2, 3}});
+  CHECK(axis_covers(z, middle));
+  // The right wall is the mirror image of the left one.
+  o.start = point{3, 3};
+  const auto right = orthowatch::solve(z.data(), 8, o);
+  CHECK(right.points == std::vector<point>{{3, 3}, {2, 3}, {2, 0}});
+  CHECK(axis_covers(z, right));
+  // Tail (ii): columns [-3, -1] x [4, 7], [-1, 1] x [6, 7], [1, 3] x [5, 7], [3, 5] x [6, 7].
+  // From (-3, 4) the end b = 3 has R = [6, 7], and [-3, 3] x R lies in P (j_R = 0): the route
+  // climbs the left wall through R, then runs along the top to b. One bend, length 3 + 6; a
+  // sweep at b would cost a second bend.
+  const auto t = test::flat({{-3, 4}, {-1, 4}, {-1, 6}, {1, 6}, {1, 5}, {3, 5}, {3, 6}, {5, 6},
+                             {5, 7}, {-3, 7}});
+  o.start = point{-3, 4};
+  const auto sweep_first = orthowatch::solve(t.data(), 10, o);
+  CHECK(sweep_first.points == std::vector<point>{{-3, 4}, {-3, 7}, {3, 7}});
+  CHECK(axis_covers(t, sweep_first));
+  // A start on the boundary but on neither wall is refused.
+  o.start = point{1, 1.5};
+  CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, o), orthowatch::invalid_argument_error);
+}
+
 TEST_CASE("unsupported cases raise invalid_argument_error, other polygons not_monotone_error") {
   const auto z = test::flat({{0, 0}, {2, 0}, {2, 2}, {3, 2}, {3, 3}, {1, 3}, {1, 1}, {0, 1}});
   orthowatch::solve_options o;

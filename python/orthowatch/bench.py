@@ -21,7 +21,8 @@ polygons each (C / 5 from 10^5; "rect", no start), how often the paper's route h
 than ``algorithm="optimal"`` (and how many more), how often it has as many bends but is longer
 (and the mean relative excess), and both C++ times with the optimum's time per vertex; and the
 time of ``algorithm="optimal"`` from the lowest vertex of the leftmost wall (a start that sees
-all of P on one side of it: docs/optimal.md, Theorem 3).
+all of P on one side of it: docs/optimal.md, Theorem 3). A second table does the same under
+"axis" from that start (docs/optimal.md, Theorem 4), the paper's route also from it.
 
 ``python -m orthowatch.bench --verify`` prints instead, for n = 10^2 ... 10^5, the time of
 ``orthowatch.verify`` (exact, CGAL) on the paper's route under both models (target: <= 2 s at
@@ -202,6 +203,46 @@ def optimal_table(sizes: List[int], count: int) -> None:
               f"{t_wall / count * 1e3:>13.3f}", flush=True)
 
 
+def optimal_axis_table(sizes: List[int], count: int) -> None:
+    """The paper's route against the optimum under "axis" from the lowest vertex of the leftmost
+    wall (docs/optimal.md, Theorem 4), both from that start, on generated polygons."""
+    from . import _core
+    from ._generate import generate
+
+    print(f"orthowatch.bench --optimal: visibility=axis, start = the lowest vertex of the "
+          f"leftmost wall (Theorem 4); {count} generate(n) polygons per size (a fifth of that "
+          "from 10^5 vertices); extra = paper - optimum; C++ core time (mean)")
+    print(f"{'n':>8} {'paper more bends':>17} {'extra bends: 1/2/3+':>20} "
+          f"{'same bends, longer':>19} {'mean excess length':>19} {'optimal ms':>11} "
+          f"{'ns/vertex':>10} {'paper ms':>9}")
+    full_count = count
+    for n in sizes:
+        count = full_count if n < 10**5 else max(3, full_count // 5)
+        more = longer = 0
+        extra = [0, 0, 0]
+        excess: List[float] = []
+        t_opt = t_paper = 0.0
+        for seed in range(count):
+            vertices = np.ascontiguousarray(generate(n - n % 2, seed=seed), np.float64)
+            start = _wall_vertex(vertices)
+            o_pts, o_bends, _, _, o_s = _core.solve_timed(vertices, "axis", "optimal", start, "x")
+            p_pts, p_bends, _, _, p_s = _core.solve_timed(vertices, "axis", "paper", start, "x")
+            t_opt += o_s
+            t_paper += p_s
+            if p_bends > o_bends:
+                more += 1
+                extra[min(p_bends - o_bends, 3) - 1] += 1
+            else:
+                lo, lp = _exact_length(o_pts), _exact_length(p_pts)
+                if lp > lo:
+                    longer += 1
+                    excess.append(float((lp - lo) / lo))
+        mean_excess = f"{100 * sum(excess) / len(excess):.3g} %" if excess else "-"
+        print(f"{n:>8d} {more:>10d} of {count:<4d} {'/'.join(map(str, extra)):>20} "
+              f"{longer:>12d} of {count:<4d} {mean_excess:>19} {t_opt / count * 1e3:>11.3f} "
+              f"{t_opt / count / n * 1e9:>10.1f} {t_paper / count * 1e3:>9.3f}", flush=True)
+
+
 def main(argv: List[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m orthowatch.bench")
     parser.add_argument("--sizes", type=int, nargs="+", default=None)
@@ -216,6 +257,7 @@ def main(argv: List[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if args.optimal:
         optimal_table(args.sizes or OPTIMAL_SIZES, args.count)
+        optimal_axis_table(args.sizes or OPTIMAL_SIZES, args.count)
         return 0
     if args.verify:
         verify_table(args.sizes or VERIFY_SIZES)

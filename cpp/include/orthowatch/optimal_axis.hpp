@@ -54,6 +54,15 @@ struct entry_view {
   double nearest() const { return up ? bottom : top; }
 };
 
+// The live entries of one column: at most the flat one and six (no allocation per column).
+struct entry_views {
+  std::array<entry_view, 7> items;
+  std::size_t size = 0;
+  void push_back(const entry_view& v) { items[size++] = v; }
+  const entry_view* begin() const { return items.data(); }
+  const entry_view* end() const { return items.data() + size; }
+};
+
 class wall_chain : chain_state {
  public:
   wall_chain(const slabs& s, double start_y) : s_(s), start_y_(start_y) {}
@@ -83,7 +92,9 @@ class wall_chain : chain_state {
         consider_sweep_at_end(t);
         const std::size_t j = sweep_at[t];
         if (j == 0) {
-          consider_sweep_before_end(t, 0, {start_view()});
+          entry_views start;
+          start.push_back(start_view());
+          consider_sweep_before_end(t, 0, start);
         } else if (j < t) {
           // Snapshots are taken in increasing column order and j_R(c) does not grow with c:
           // the one for j is found by binary search.
@@ -131,16 +142,16 @@ class wall_chain : chain_state {
     return entry_view{0, true, start_y_, start_y_, start_y_, 0, 0};
   }
 
-  std::vector<entry_view> views(const std::array<chain_entry, 6>& entries,
-                                std::pair<double, double> flat) const {
-    std::vector<entry_view> out;
+  entry_views views(const std::array<chain_entry, 6>& entries,
+                    std::pair<double, double> flat) const {
+    entry_views out;
     if (flat.first <= flat.second) out.push_back(start_view());
     for (const chain_entry& e : entries)
       if (e.alive) out.push_back(entry_view{e.bends, e.up, e.bottom, e.top, e.from, e.source, e.column});
     return out;
   }
 
-  std::vector<entry_view> live_views() const { return views(entries_, {flat_lo_, flat_hi_}); }
+  entry_views live_views() const { return views(entries_, {flat_lo_, flat_hi_}); }
 
   wall_candidate from_entry(const entry_view& v, double height, std::size_t columns,
                             int extra_bends) const {
@@ -208,8 +219,7 @@ class wall_chain : chain_state {
   // r1 or from w >= r1 down to r0; then flat to b. `sources` are the entries of chain column j
   // (slab j - 1), or the start for j = 0. Up entries cost the same at every w, down entries
   // least at the highest (and mirrored for the sweep down).
-  void consider_sweep_before_end(std::size_t t, std::size_t j,
-                                 const std::vector<entry_view>& sources) {
+  void consider_sweep_before_end(std::size_t t, std::size_t j, const entry_views& sources) {
     const double r0 = s_.lo[t], r1 = s_.hi[t], xj = s_.x[j], b = s_.x[t];
     const int step = j == 0 ? 1 : 2;
     for (const entry_view& v : sources) {

@@ -226,9 +226,10 @@ class chain_state {
     return out;
   }
 
-  // The height per chain column 0..t - 1 of the route that ends in column `column`..t - 1 at
-  // height h, having changed into `column` from height `from` of step record `record` (for the
-  // flat entry: column 0 and record no_record, h the flat height).
+  // The height per chain column 0..t - 1 of the route that crosses columns `column`..t - 1 at
+  // height h, having changed into `column` from height `from` of step record `record` (the flat
+  // route: record 0, column 0, from = h). With column = t, the walk starts at `from` on
+  // `record` itself.
   std::vector<double> heights(std::size_t t, std::size_t record, std::size_t column, double from,
                               double h) const {
     std::vector<double> z(t);
@@ -314,20 +315,11 @@ class window_staircase : chain_state {
   template <class Choice>
   route trace(const Choice& end) const {
     const std::size_t columns = count_ + 2;
-    std::vector<double> z(columns);
-    std::size_t upto = columns;  // heights of columns [column, upto) are still to be set
-    double h = end.height;
-    if (end.change) {
-      z[columns - 1] = end.height;
-      upto = columns - 1;
-      h = end.from;
-    }
-    for (std::size_t r = end.record; r != no_record; r = steps_[r].source) {
-      const chain_step& st = steps_[r];
-      for (std::size_t c = st.column; c < upto; ++c) z[c] = h;
-      upto = st.column;
-      h = st.from;
-    }
+    // A change into I_last sets the last column and goes on from `from`; otherwise the end's
+    // own record holds the last columns.
+    const std::vector<double> z =
+        end.change ? heights(columns, end.record, columns - 1, end.from, end.height)
+                   : heights(columns, end.record, columns, end.height, end.height);
     std::vector<point> pts{{start_.x, z[0]}};
     for (std::size_t c = 1; c + 1 < columns; ++c) {
       const double left = c == 1 ? start_.x : s_.x[first_ + c - 1], right = s_.x[first_ + c];

@@ -18,7 +18,6 @@
 // A start on the rightmost wall is the mirror image.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <limits>
@@ -64,6 +63,12 @@ struct entry_views {
 };
 
 class wall_chain : chain_state {
+  // The live entries of one chain column, kept for a later end's tail (ii).
+  struct snapshot {
+    std::array<chain_entry, 6> entries;
+    double flat_lo, flat_hi;
+  };
+
  public:
   wall_chain(const slabs& s, double start_y) : s_(s), start_y_(start_y) {}
 
@@ -71,24 +76,25 @@ class wall_chain : chain_state {
     const std::size_t k = s_.size();
     const std::size_t first_end = right_funnel_end(s_);  // ends x_c need c >= first_end
     const std::vector<std::size_t> sweep_at = leftmost_sweep_boundaries(first_end);
-    std::vector<bool> keep(k + 1, false);
+    // The chain columns whose entries tail (ii) of some end reads later.
+    constexpr std::size_t none = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> kept_at(k + 1, none);
+    std::vector<snapshot> kept;
     for (std::size_t c = first_end; c < k; ++c)
-      if (c >= 1 && sweep_at[c] >= 1 && sweep_at[c] < c) keep[sweep_at[c]] = true;
-    std::vector<std::pair<std::size_t, std::array<chain_entry, 6>>> snapshots;
-    std::vector<std::pair<double, double>> snapshot_flat;
+      if (sweep_at[c] >= 1 && sweep_at[c] < c) kept_at[sweep_at[c]] = 0;
 
     if (first_end == 0) consider_start_wall();
     begin(start_y_, start_y_);
     for (std::size_t t = 1; t <= k; ++t) {  // chain column t is slab t - 1
       advance(t, s_.lo[t - 1], s_.hi[t - 1], t == 1 ? 1 : 2);
       extend_reach();
-      if (keep[t]) {
-        snapshots.emplace_back(t, entries_);
-        snapshot_flat.emplace_back(flat_lo_, flat_hi_);
+      if (kept_at[t] != none) {
+        kept_at[t] = kept.size();
+        kept.push_back(snapshot{entries_, flat_lo_, flat_hi_});
       }
       if (t == k) {
         consider_far_wall(k);
-      } else if (t >= first_end) {
+      } else if (t >= first_end) {  // the end b = x_t
         consider_sweep_at_end(t);
         const std::size_t j = sweep_at[t];
         if (j == 0) {
@@ -96,13 +102,8 @@ class wall_chain : chain_state {
           start.push_back(start_view());
           consider_sweep_before_end(t, 0, start);
         } else if (j < t) {
-          // Snapshots are taken in increasing column order and j_R(c) does not grow with c:
-          // the one for j is found by binary search.
-          const auto it = std::lower_bound(
-              snapshots.begin(), snapshots.end(), j,
-              [](const auto& snap, std::size_t col) { return snap.first < col; });
-          const std::size_t at = static_cast<std::size_t>(it - snapshots.begin());
-          consider_sweep_before_end(t, j, views(it->second, snapshot_flat[at]));
+          const snapshot& at = kept[kept_at[j]];
+          consider_sweep_before_end(t, j, views(at.entries, {at.flat_lo, at.flat_hi}));
         }
       }
     }
@@ -117,7 +118,6 @@ class wall_chain : chain_state {
     std::vector<std::size_t> out(k, 0);
     std::size_t j = first_end;
     for (std::size_t c = first_end; c < k; ++c) {
-      if (j > c) j = c;
       while (j > 0 && s_.lo[j - 1] <= s_.lo[c] && s_.hi[c] <= s_.hi[j - 1]) --j;
       out[c] = j;
     }

@@ -202,3 +202,20 @@ def test_cli_runs_optimal_axis_from_a_wall(tmp_path):
     bad = subprocess.run(base + ["--start", "1", "1.5"], capture_output=True, text=True)
     assert bad.returncode == 2
     assert len(bad.stderr.strip().splitlines()) == 1 and "Theorem 4" in bad.stderr
+
+
+def test_optimal_axis_lengths_are_exact_at_extreme_magnitudes():
+    """x near 1e-300 and y near 1e300 with an offset: the candidates' lengths do not add exactly
+    in doubles, so the comparisons take exact_sum's exact path."""
+    for i in range(60):
+        P = orthowatch.generate(slabs=2 + i % 7, seed=930000 + i).astype(float)
+        high = P[:, 1] > np.median(P[:, 1])
+        Q = np.column_stack([P[:, 0] * 1e-300, P[:, 1] * 1e300 + 7e299 * high])
+        x = Q[:, 0]
+        for wall in (x.min(), x.max()):
+            ys = Q[x == wall, 1]
+            for s in ((float(wall), float(ys.min())), (float(wall), float(ys.max()))):
+                route = orthowatch.solve(Q, visibility="axis", algorithm="optimal", start=s,
+                                         orientation="x")
+                assert tuple(route.points[0]) == s
+                assert cost(route) == reference_cost(Q, s), (Q.tolist(), s, route.points)

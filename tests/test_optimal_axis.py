@@ -219,3 +219,21 @@ def test_optimal_axis_lengths_are_exact_at_extreme_magnitudes():
                                          orientation="x")
                 assert tuple(route.points[0]) == s
                 assert cost(route) == reference_cost(Q, s), (Q.tolist(), s, route.points)
+
+
+def test_optimal_axis_with_non_integer_coordinates():
+    """Each axis remapped by a random increasing map with non-integer steps: the same polygon
+    shapes, with ties between heights broken or kept at random."""
+    rng = np.random.default_rng(5)
+    for i in range(80):
+        P = orthowatch.generate(slabs=2 + i % 12, seed=940000 + i)
+        maps = []
+        for axis in (0, 1):
+            values = np.unique(P[:, axis])
+            maps.append(dict(zip(values, np.cumsum(rng.uniform(0.1, 3.0, len(values))))))
+        Q = np.array([[maps[0][a], maps[1][b]] for a, b in P])
+        for s in wall_points(Q)[::2] + wall_points(Q)[1::4]:
+            route = orthowatch.solve(Q, visibility="axis", algorithm="optimal", start=s,
+                                     orientation="x")
+            assert tuple(route.points[0]) == s
+            assert cost(route) == reference_cost(Q, s), (Q.tolist(), s, route.points)

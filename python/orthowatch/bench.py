@@ -156,9 +156,51 @@ def _exact_length(points: np.ndarray) -> Fraction:
 
 
 def _wall_vertex(vertices: np.ndarray) -> Tuple[float, float]:
-    """The lowest vertex of the leftmost wall: a start in U_L (docs/optimal.md, Theorem 3)."""
+    """The lowest vertex of the leftmost wall: a start in U_L (docs/optimal.md, Theorem 3) and
+    on the wall (Theorem 4)."""
     x_min = vertices[:, 0].min()
     return float(x_min), float(vertices[vertices[:, 0] == x_min, 1].min())
+
+
+class _PaperAgainstOptimum:
+    """How often, and by how much, the paper's route is worse than the optimum on one size."""
+
+    def __init__(self) -> None:
+        self.more = self.longer = 0
+        self.extra = [0, 0, 0]  # paper has 1 / 2 / 3+ more bends
+        self.excess: List[float] = []  # relative excess length at equal bends
+        self.t_opt = self.t_paper = 0.0
+
+    def add(self, optimal: tuple, paper: tuple) -> None:
+        """Both are _core.solve_timed results (points, bends, length, frame, seconds)."""
+        o_pts, o_bends, _, _, o_s = optimal
+        p_pts, p_bends, _, _, p_s = paper
+        self.t_opt += o_s
+        self.t_paper += p_s
+        if p_bends > o_bends:
+            self.more += 1
+            self.extra[min(p_bends - o_bends, 3) - 1] += 1
+            return
+        lo, lp = _exact_length(o_pts), _exact_length(p_pts)
+        if lp > lo:
+            self.longer += 1
+            self.excess.append(float((lp - lo) / lo))
+
+    def row(self, n: int, count: int) -> str:
+        mean_excess = f"{100 * sum(self.excess) / len(self.excess):.3g} %" if self.excess else "-"
+        return (f"{n:>8d} {self.more:>10d} of {count:<4d} {'/'.join(map(str, self.extra)):>20} "
+                f"{self.longer:>12d} of {count:<4d} {mean_excess:>19} "
+                f"{self.t_opt / count * 1e3:>11.3f} {self.t_opt / count / n * 1e9:>10.1f} "
+                f"{self.t_paper / count * 1e3:>9.3f}")
+
+
+_TABLE_HEAD = (f"{'n':>8} {'paper more bends':>17} {'extra bends: 1/2/3+':>20} "
+               f"{'same bends, longer':>19} {'mean excess length':>19} {'optimal ms':>11} "
+               f"{'ns/vertex':>10} {'paper ms':>9}")
+
+
+def _polygons_per_size(full_count: int, n: int) -> int:
+    return full_count if n < 10**5 else max(3, full_count // 5)
 
 
 def optimal_table(sizes: List[int], count: int) -> None:
@@ -170,37 +212,18 @@ def optimal_table(sizes: List[int], count: int) -> None:
           "per size (a fifth of that from 10^5 vertices); extra = paper - optimum; C++ core "
           "time (mean); from wall: algorithm='optimal' from the lowest vertex of the leftmost "
           "wall (Theorem 3)")
-    print(f"{'n':>8} {'paper more bends':>17} {'extra bends: 1/2/3+':>20} "
-          f"{'same bends, longer':>19} {'mean excess length':>19} {'optimal ms':>11} "
-          f"{'ns/vertex':>10} {'paper ms':>9} {'from wall ms':>13}")
-    full_count = count
+    print(f"{_TABLE_HEAD} {'from wall ms':>13}")
     for n in sizes:
-        count = full_count if n < 10**5 else max(3, full_count // 5)
-        more = longer = 0
-        extra = [0, 0, 0]
-        excess: List[float] = []
-        t_opt = t_paper = t_wall = 0.0
-        for seed in range(count):
+        polygons = _polygons_per_size(count, n)
+        tally = _PaperAgainstOptimum()
+        t_wall = 0.0
+        for seed in range(polygons):
             vertices = np.ascontiguousarray(generate(n - n % 2, seed=seed), np.float64)
-            o_pts, o_bends, _, _, o_s = _core.solve_timed(vertices, "rect", "optimal", None, "x")
-            p_pts, p_bends, _, _, p_s = _core.solve_timed(vertices, "rect", "paper", None, "x")
-            t_opt += o_s
-            t_paper += p_s
+            tally.add(_core.solve_timed(vertices, "rect", "optimal", None, "x"),
+                      _core.solve_timed(vertices, "rect", "paper", None, "x"))
             t_wall += _core.solve_timed(vertices, "rect", "optimal", _wall_vertex(vertices),
                                         "x")[4]
-            if p_bends > o_bends:
-                more += 1
-                extra[min(p_bends - o_bends, 3) - 1] += 1
-            else:
-                lo, lp = _exact_length(o_pts), _exact_length(p_pts)
-                if lp > lo:
-                    longer += 1
-                    excess.append(float((lp - lo) / lo))
-        mean_excess = f"{100 * sum(excess) / len(excess):.3g} %" if excess else "-"
-        print(f"{n:>8d} {more:>10d} of {count:<4d} {'/'.join(map(str, extra)):>20} "
-              f"{longer:>12d} of {count:<4d} {mean_excess:>19} {t_opt / count * 1e3:>11.3f} "
-              f"{t_opt / count / n * 1e9:>10.1f} {t_paper / count * 1e3:>9.3f} "
-              f"{t_wall / count * 1e3:>13.3f}", flush=True)
+        print(f"{tally.row(n, polygons)} {t_wall / polygons * 1e3:>13.3f}", flush=True)
 
 
 def optimal_axis_table(sizes: List[int], count: int) -> None:
@@ -212,35 +235,16 @@ def optimal_axis_table(sizes: List[int], count: int) -> None:
     print(f"orthowatch.bench --optimal: visibility=axis, start = the lowest vertex of the "
           f"leftmost wall (Theorem 4); {count} generate(n) polygons per size (a fifth of that "
           "from 10^5 vertices); extra = paper - optimum; C++ core time (mean)")
-    print(f"{'n':>8} {'paper more bends':>17} {'extra bends: 1/2/3+':>20} "
-          f"{'same bends, longer':>19} {'mean excess length':>19} {'optimal ms':>11} "
-          f"{'ns/vertex':>10} {'paper ms':>9}")
-    full_count = count
+    print(_TABLE_HEAD)
     for n in sizes:
-        count = full_count if n < 10**5 else max(3, full_count // 5)
-        more = longer = 0
-        extra = [0, 0, 0]
-        excess: List[float] = []
-        t_opt = t_paper = 0.0
-        for seed in range(count):
+        polygons = _polygons_per_size(count, n)
+        tally = _PaperAgainstOptimum()
+        for seed in range(polygons):
             vertices = np.ascontiguousarray(generate(n - n % 2, seed=seed), np.float64)
             start = _wall_vertex(vertices)
-            o_pts, o_bends, _, _, o_s = _core.solve_timed(vertices, "axis", "optimal", start, "x")
-            p_pts, p_bends, _, _, p_s = _core.solve_timed(vertices, "axis", "paper", start, "x")
-            t_opt += o_s
-            t_paper += p_s
-            if p_bends > o_bends:
-                more += 1
-                extra[min(p_bends - o_bends, 3) - 1] += 1
-            else:
-                lo, lp = _exact_length(o_pts), _exact_length(p_pts)
-                if lp > lo:
-                    longer += 1
-                    excess.append(float((lp - lo) / lo))
-        mean_excess = f"{100 * sum(excess) / len(excess):.3g} %" if excess else "-"
-        print(f"{n:>8d} {more:>10d} of {count:<4d} {'/'.join(map(str, extra)):>20} "
-              f"{longer:>12d} of {count:<4d} {mean_excess:>19} {t_opt / count * 1e3:>11.3f} "
-              f"{t_opt / count / n * 1e9:>10.1f} {t_paper / count * 1e3:>9.3f}", flush=True)
+            tally.add(_core.solve_timed(vertices, "axis", "optimal", start, "x"),
+                      _core.solve_timed(vertices, "axis", "paper", start, "x"))
+        print(tally.row(n, polygons), flush=True)
 
 
 def main(argv: List[str] | None = None) -> int:

@@ -162,6 +162,10 @@ def _wall_vertex(vertices: np.ndarray) -> Tuple[float, float]:
     return float(x_min), float(vertices[vertices[:, 0] == x_min, 1].min())
 
 
+# What _core.solve_timed returns: points, bends, length, frame, seconds.
+_Timed = Tuple[np.ndarray, int, float, str, float]
+
+
 class _PaperAgainstOptimum:
     """How often, and by how much, the paper's route is worse than the optimum on one size."""
 
@@ -171,8 +175,7 @@ class _PaperAgainstOptimum:
         self.excess: List[float] = []  # relative excess length at equal bends
         self.t_opt = self.t_paper = 0.0
 
-    def add(self, optimal: tuple, paper: tuple) -> None:
-        """Both are _core.solve_timed results (points, bends, length, frame, seconds)."""
+    def add(self, optimal: _Timed, paper: _Timed) -> None:
         o_pts, o_bends, _, _, o_s = optimal
         p_pts, p_bends, _, _, p_s = paper
         self.t_opt += o_s

@@ -140,9 +140,45 @@ def _overlaps(cols, ys, i, c, L, R):
     return best
 
 
-def best_float_axis_by_tails(ring, overlaps=True):
+def _hull(*intervals):
+    present = [iv for iv in intervals if iv is not None]
+    return min(iv[0] for iv in present), max(iv[1] for iv in present)
+
+
+def _splits(cols, ys, i, c, L, R):
+    """The split forms: a vertical path at a and one at b share the watching. The part of L
+    (R) that stays watched across [a, b] is K(a, b) ∩ L (∩ R); when it holds an end of L (R),
+    the sweep at the far end may take that end up to some height m, and the near end's vertical
+    passes the rest."""
+    K = (max(cols[t][2] for t in range(i, c)), min(cols[t][3] for t in range(i, c)))
+    forms = []  # (heights the vertical at a passes, heights the sweep at b passes)
+    for near, far, at_b in ((L, R, True), (R, L, False)):
+        if near is None:
+            continue
+        lo, hi = max(near[0], K[0]), min(near[1], K[1])
+        if lo > hi:
+            continue
+        for m in ys:
+            if not lo <= m <= hi:
+                continue
+            shares = []
+            if hi == near[1]:  # the top of `near` is watched from the far end as well
+                shares.append(((near[0], m), (m, near[1])))
+            if lo == near[0]:  # the bottom
+                shares.append(((m, near[1]), (near[0], m)))
+            for kept, moved in shares:
+                forms.append((kept, _hull(far, moved)) if at_b else (_hull(far, moved), kept))
+    best = INF
+    for head, tail in forms:
+        f = _chain(cols, ys, {z: _sweep(z, *head) for z in ys}, i, c)
+        best = min([best] + [_add(v, *_sweep(z, *tail)) for z, v in f[-1].items()])
+    return best
+
+
+def best_float_axis_by_tails(ring, overlaps=True, splits=False):
     """(bends, length) of the best candidate over all ends; ``overlaps=False`` leaves the overlap
-    forms out (the tests show they are needed)."""
+    forms out (the tests show they are needed); ``splits=True`` adds the split forms
+    (Conjecture 4' of docs/optimal.md)."""
     cols = columns(ring)
     k = len(cols)
     xs = [col[0] for col in cols] + [cols[-1][1]]
@@ -167,5 +203,7 @@ def best_float_axis_by_tails(ring, overlaps=True):
                     found = min(found, _tails(cols, f, s0, c, R))
             if overlaps and L is not None and R is not None:
                 found = min(found, _overlaps(cols, ys, i, c, L, R))
+            if splits:
+                found = min(found, _splits(cols, ys, i, c, L, R))
             best = min(best, _add(found, 0, xs[c] - xs[i]))
     return best

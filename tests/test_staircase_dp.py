@@ -6,7 +6,9 @@ force (tests/brute_optimal.py) searches every route. Equal bends and equal lengt
 polygon is the evidence for the two normal-form conjectures; every prototype route is also
 checked with the brute-force coverage checker. CI: 2,000 polygons per model (float) and 200
 polygons x 3 starts per model (fixed); the full sweep (ORTHOWATCH_SWEEP=full): 5,000 polygons of
-1-10 slabs per model, and 1,000 x 3 starts.
+1-10 slabs per model, and 1,000 x 3 starts. The float staircases are also compared on the column
+polygons of tests/columns.py (wider height ranges, up to 14 columns): 150 per model in CI, 1,500
+in the full sweep.
 """
 
 from __future__ import annotations
@@ -27,6 +29,7 @@ from brute_optimal import optimum  # noqa: E402
 from shapes import PLUS, STAIR, Z_POLY  # noqa: E402
 import random  # noqa: E402
 
+from columns import column_polygon  # noqa: E402
 from staircase_dp import best_staircase, best_staircase_axis, best_unimodal_from  # noqa: E402
 from sweep import FULL  # noqa: E402
 
@@ -55,6 +58,21 @@ def test_staircases_reach_the_optimum(visibility):
     log.info("staircase == brute-force optimum, %s: optimal bends %s", visibility,
              dict(sorted(by_bends.items())))
     assert len(by_bends) >= 4  # the set is not all trivial
+
+
+@pytest.mark.parametrize("visibility", ["rect", "axis"])
+def test_staircases_reach_the_optimum_on_column_polygons(visibility):
+    by_bends = Counter()
+    for i in range(1500 if FULL else 150):
+        P = column_polygon(610000 + i)
+        bends, length, route = SOLVERS[visibility](P)
+        assert covers(P, route, visibility), (P, route)
+        best = optimum(P, visibility)
+        assert (bends, length) == best[:2], (P, route, best)
+        by_bends[bends] += 1
+    log.info("staircase == brute-force optimum on column polygons, %s: optimal bends %s",
+             visibility, dict(sorted(by_bends.items())))
+    assert len(by_bends) >= 5
 
 
 @pytest.mark.parametrize(

@@ -151,7 +151,8 @@ def best_staircase_axis(ring):
     every height of the right columns in the hull of the part right of x_{A(y)}. Dijkstra per
     pair of ends (a, b), state (c, v, lo, hi, dn, up, last): the prefix hull [lo, hi] (dropped
     once every left deadline has passed), and the lowest / highest height that activated right
-    demands still need the route to reach (None when nothing is pending).
+    demands still need the route to reach (None when nothing is pending). ``last`` is "start",
+    "H", "V+" or "V-": vertical U-turns are searched (one bend each).
     """
     ring = [(Fraction(x), Fraction(y)) for x, y in ring]
     xs, cols = _columns(ring)
@@ -246,18 +247,21 @@ def _axis_pair(xs, Y, a, b, left, right, column_at, in_k, bound):
         if c == b and dn is None and up is None and hull_ok(lo, hi, c, None, True):
             return bends, length, list(pts)
         step = 0 if last == "start" else 1
-        if last != "V":
-            clo, chi = column_at(c)
-            for y2 in Y:
-                if y2 == y or not clo <= y2 <= chi:
-                    continue
-                lo2, hi2 = min(lo, y2), max(hi, y2)
-                dn2, up2 = reach(dn, up, min(y, y2), max(y, y2))
-                nxt = (c, y2, lo2, hi2, dn2, up2, "V")
-                if nxt not in seen:
-                    heapq.heappush(heap, (bends + step, length + abs(y2 - y), tick, nxt,
-                                          pts + ((xs[c], y2),)))
-                    tick += 1
+        # a vertical segment at x_c; after a vertical one only the reverse, a U-turn (going on
+        # in the same direction is one longer segment, pushed from the state before)
+        clo, chi = column_at(c)
+        for y2 in Y:
+            if y2 == y or not clo <= y2 <= chi:
+                continue
+            if last == "V+" and y2 > y or last == "V-" and y2 < y:
+                continue
+            lo2, hi2 = min(lo, y2), max(hi, y2)
+            dn2, up2 = reach(dn, up, min(y, y2), max(y, y2))
+            nxt = (c, y2, lo2, hi2, dn2, up2, "V+" if y2 > y else "V-")
+            if nxt not in seen:
+                heapq.heappush(heap, (bends + step, length + abs(y2 - y), tick, nxt,
+                                      pts + ((xs[c], y2),)))
+                tick += 1
         if last != "H":
             for c2 in range(c + 1, b + 1):
                 if not in_k(y, c, c2):

@@ -7,8 +7,8 @@ polygon is the evidence for the two normal-form conjectures; every prototype rou
 checked with the brute-force coverage checker. CI: 2,000 polygons per model (float) and 200
 polygons x 3 starts per model (fixed); the full sweep (ORTHOWATCH_SWEEP=full): 5,000 polygons of
 1-10 slabs per model, and 1,000 x 3 starts. The float staircases are also compared on the column
-polygons of tests/columns.py (wider height ranges, up to 14 columns): 150 per model in CI, 1,500
-in the full sweep.
+polygons of tests/columns.py (wider height ranges, up to 14 columns): 150 ("rect") and 60
+("axis") in CI, 1,500 per model in the full sweep.
 """
 
 from __future__ import annotations
@@ -63,7 +63,8 @@ def test_staircases_reach_the_optimum(visibility):
 @pytest.mark.parametrize("visibility", ["rect", "axis"])
 def test_staircases_reach_the_optimum_on_column_polygons(visibility):
     by_bends = Counter()
-    for i in range(1500 if FULL else 150):
+    count = 1500 if FULL else {"rect": 150, "axis": 60}[visibility]  # "axis" searches U-turns
+    for i in range(count):
         P = column_polygon(610000 + i)
         bends, length, route = SOLVERS[visibility](P)
         assert covers(P, route, visibility), (P, route)

@@ -18,6 +18,7 @@ so the condition matters.
 
 from __future__ import annotations
 
+import logging
 import os
 import random
 import sys
@@ -34,6 +35,7 @@ from sweep import FULL  # noqa: E402
 from test_normal_form import random_route  # noqa: E402
 
 N_POLYGONS = 600 if FULL else 150
+log = logging.getLogger(__name__)
 
 
 def turns(route):
@@ -120,6 +122,7 @@ def test_lemma_9_movable_turns_move_inwards():
             assert route_bends(S) == route_bends(R), (P, R, S)
             assert route_length(S) == route_length(R) - ends * eps, (P, R, S)
             tally["moved"] += 1
+    log.info("Lemma 9 on random covering routes: %s", tally)
     assert tally["moved"] >= (8000 if FULL else 2000), tally
     assert tally["single visit"] >= 500, tally
     # moved the same way, an excursion leaves P or stops covering (by hand: 37 of 37)

@@ -143,8 +143,9 @@ def _representatives(Y, lo, hi):
     return out
 
 
-def best_staircase_axis(ring):
-    """(bends, length, route) of the best covering x-monotone staircase under "axis".
+def best_staircase_axis(ring, max_bends=None):
+    """(bends, length, route) of the best covering x-monotone staircase under "axis"; with
+    ``max_bends``, of the shortest one with at most that many bends (None if there is none).
 
     Lemma 2 for a staircase: every height y of the left columns must be in the y-hull of the
     route's part left of x_{R(y)} (R(y): where the chord at y from the left part ends), and
@@ -194,15 +195,21 @@ def best_staircase_axis(ring):
             right = right_demands(b)
             if right is None:
                 continue
-            found = _axis_pair(xs, Y, a, b, left, right, column_at, in_k, best)
-            if found is not None and (best is None or found[:2] < best[:2]):
+            found = _axis_pair(xs, Y, a, b, left, right, column_at, in_k, best, max_bends)
+            if found is not None and (best is None
+                                      or _order(found, max_bends) < _order(best, max_bends)):
                 best = found
-    if best is None:
+    if best is None and max_bends is None:
         raise AssertionError("no covering staircase")
     return best
 
 
-def _axis_pair(xs, Y, a, b, left, right, column_at, in_k, bound):
+def _order(cost, max_bends):
+    """Fewest bends, then least length; least length first within a bend budget."""
+    return (cost[0], cost[1]) if max_bends is None else (cost[1], cost[0])
+
+
+def _axis_pair(xs, Y, a, b, left, right, column_at, in_k, bound, max_bends=None):
     last_deadline = max((d for _, _, d in left), default=-1)
 
     def activate(dn, up, v, s, t):
@@ -230,19 +237,28 @@ def _axis_pair(xs, Y, a, b, left, right, column_at, in_k, bound):
         return True
 
     heap, seen, tick = [], set(), 0
+
+    def push(bends, length, state, pts):
+        nonlocal tick
+        if max_bends is not None and bends > max_bends:
+            return
+        if _memo(state, bends, max_bends) not in seen:
+            heapq.heappush(heap, (_order((bends, length), max_bends), tick, bends, length, state,
+                                  pts))
+            tick += 1
+
     clo, chi = column_at(a)
     for y in Y:
         if clo <= y <= chi:
             dn, up = activate(None, None, y, None, a)
-            heapq.heappush(heap, (0, Fraction(0), tick, (a, y, y, y, dn, up, "start"), ((xs[a], y),)))
-            tick += 1
+            push(0, Fraction(0), (a, y, y, y, dn, up, "start"), ((xs[a], y),))
     while heap:
-        bends, length, _, state, pts = heapq.heappop(heap)
-        if bound is not None and (bends, length) >= bound[:2]:
+        order, _, bends, length, state, pts = heapq.heappop(heap)
+        if bound is not None and order >= _order(bound, max_bends):
             return None
-        if state in seen:
+        if _memo(state, bends, max_bends) in seen:
             continue
-        seen.add(state)
+        seen.add(_memo(state, bends, max_bends))
         c, y, lo, hi, dn, up, last = state
         if c == b and dn is None and up is None and hull_ok(lo, hi, c, None, True):
             return bends, length, list(pts)
@@ -257,11 +273,9 @@ def _axis_pair(xs, Y, a, b, left, right, column_at, in_k, bound):
                 continue
             lo2, hi2 = min(lo, y2), max(hi, y2)
             dn2, up2 = reach(dn, up, min(y, y2), max(y, y2))
-            nxt = (c, y2, lo2, hi2, dn2, up2, "V+" if y2 > y else "V-")
-            if nxt not in seen:
-                heapq.heappush(heap, (bends + step, length + abs(y2 - y), tick, nxt,
-                                      pts + ((xs[c], y2),)))
-                tick += 1
+            push(bends + step, length + abs(y2 - y), (c, y2, lo2, hi2, dn2, up2,
+                                                      "V+" if y2 > y else "V-"),
+                 pts + ((xs[c], y2),))
         if last != "H":
             for c2 in range(c + 1, b + 1):
                 if not in_k(y, c, c2):
@@ -270,12 +284,14 @@ def _axis_pair(xs, Y, a, b, left, right, column_at, in_k, bound):
                     continue
                 dn2, up2 = activate(dn, up, y, c, c2)
                 lo2, hi2 = (lo, hi) if c2 <= last_deadline else (y, y)  # forget a spent hull
-                nxt = (c2, y, lo2, hi2, dn2, up2, "H")
-                if nxt not in seen:
-                    heapq.heappush(heap, (bends + step, length + xs[c2] - xs[c], tick, nxt,
-                                          pts + ((xs[c2], y),)))
-                    tick += 1
+                push(bends + step, length + xs[c2] - xs[c], (c2, y, lo2, hi2, dn2, up2, "H"),
+                     pts + ((xs[c2], y),))
     return None
+
+
+def _memo(state, bends, max_bends):
+    """Within a bend budget the same state with fewer bends used is a different state."""
+    return state if max_bends is None else (state, bends)
 
 
 # --------------------------------------------------------------------------------------------

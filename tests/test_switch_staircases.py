@@ -11,6 +11,10 @@ Lemma 8 would prove Conjecture 3 (some optimal "axis" route is a staircase) if s
 staircase of every covering route covered. That is only measured (at least 99 % of the routes
 here), and it is false in general: the second test keeps a route none of whose switch
 staircases covers, although the polygon's optimum is a staircase.
+
+The third test measures the strong form of Conjecture 3 directly: for every covering route,
+the shortest covering staircase with at most as many bends (tests/staircase_dp.py, with a bend
+budget) is no longer.
 """
 
 from __future__ import annotations
@@ -27,6 +31,7 @@ from brute_coverage import covers  # noqa: E402
 from brute_optimal import optimum, route_bends, route_length  # noqa: E402
 from end_constraints import as_fraction_ring, columns, covers_by_end_constraints, inside  # noqa: E402
 from normal_form import simplify, switch_staircases  # noqa: E402
+from staircase_dp import best_staircase_axis  # noqa: E402
 from sweep import FULL  # noqa: E402
 from test_normal_form import random_route  # noqa: E402
 
@@ -87,3 +92,22 @@ def test_switch_staircases_do_not_always_cover():
     xs = [p[0] for p in best]
     assert xs == sorted(xs) or xs == sorted(xs, reverse=True)
     assert (bends, route_bends(R)) == (0, 8)
+
+
+def test_every_covering_route_has_a_staircase_no_worse():
+    """By hand: all of 1,120 routes here and 2,533 more on column polygons of up to 8 columns
+    (tests/columns.py)."""
+    routes, cheaper, budget = 0, 0, {}
+    for P, ring, cols, R in _covering_axis_routes(5):
+        bends, length = route_bends(R), route_length(R)
+        key = (tuple(map(tuple, P)), bends)
+        if key not in budget:
+            budget[key] = best_staircase_axis(ring, max_bends=bends)
+        found = budget[key]
+        assert found is not None and found[1] <= length, (P, R, found)
+        assert found[0] <= bends and covers(P, found[2], "axis"), (P, R, found)
+        cheaper += found[:2] < (bends, length)
+        routes += 1
+        if routes == (1200 if FULL else 250):
+            break
+    assert cheaper >= routes // 2, (cheaper, routes)

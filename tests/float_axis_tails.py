@@ -13,7 +13,10 @@ of the column right of b (absent at x_min and x_max). The candidates are stairca
 - *overlaps*: when [a, b] x L lies in P, a free start and one sweep at b through the hull of L
   and R; when [a, b] x R lies in P, one sweep at a through that hull and a free end; a single
   vertical at some x_j through the hull, with [a, x_j] x L and [x_j, b] x R in P; and a = b,
-  one vertical segment.
+  one vertical segment;
+- with ``splits=True`` (Conjecture 4'; Conjecture 4 is false without them), the *split* forms:
+  a vertical path at a and a sweep at b share the watching of L (or of R), when part of it
+  stays watched across [a, b].
 
 The chain is priced by a plain programme over every polygon height (Fractions, O(k h^2) per
 head). tests/test_float_axis_tails.py compares the result with the exact brute force and with

@@ -39,11 +39,16 @@ def test_bench_optimal_counts_add_up():
          "--count", "6"],
         check=True, capture_output=True, text=True,
     ).stdout.splitlines()
-    # Two tables: "rect" without a start (two title lines, then a row per size), then "axis"
-    # from the leftmost wall.
+    # Three tables: "rect" without a start (two title lines, then a row per size), "axis" from
+    # the leftmost wall, and "axis" without a start against the fewest bends (Theorem 5).
     rect_rows = [line.split() for line in out[2:4]]
     axis_rows = [line.split() for line in out[6:8]]
-    assert "visibility=axis" in out[4] and len(out) == 8
+    fewest_rows = [line.split() for line in out[10:12]]
+    assert "visibility=axis" in out[4] and "Theorem 5" in out[8] and len(out) == 12
+    for row in fewest_rows:
+        more, of = int(row[1]), int(row[3])
+        assert of == 6 and sum(int(v) for v in row[4].split("/")) == more <= of
+        assert float(row[5]) > 0 and float(row[6]) > 0
     for rows in (rect_rows, axis_rows):
         assert [int(r[0]) for r in rows] == [100, 1000]
         for row in rows:

@@ -22,7 +22,10 @@ than ``algorithm="optimal"`` (and how many more), how often it has as many bends
 (and the mean relative excess), and both C++ times with the optimum's time per vertex; and the
 time of ``algorithm="optimal"`` from the lowest vertex of the leftmost wall (a start that sees
 all of P on one side of it: docs/optimal.md, Theorem 3). A second table does the same under
-"axis" from that start (docs/optimal.md, Theorem 4), the paper's route also from it.
+"axis" from that start (docs/optimal.md, Theorem 4), the paper's route also from it. A third
+compares the paper's "axis" route without a start with the fewest bends a covering route can
+have, which Theorem 5 proves equal to the "rect" optimum's (the least length there is not
+proved yet, so only bends are compared).
 
 ``python -m orthowatch.bench --verify`` prints instead, for n = 10^2 ... 10^5, the time of
 ``orthowatch.verify`` (exact, CGAL) on the paper's route under both models (target: <= 2 s at
@@ -250,6 +253,33 @@ def optimal_axis_table(sizes: List[int], count: int) -> None:
         print(tally.row(n, polygons), flush=True)
 
 
+def fewest_bends_axis_table(sizes: List[int], count: int) -> None:
+    """The paper's route under "axis" without a start against the fewest bends (Theorem 5: the
+    "rect" optimum's), on generated polygons."""
+    from . import _core
+    from ._generate import generate
+
+    print(f"orthowatch.bench --optimal: visibility=axis, no start; the fewest bends are the "
+          f"rect optimum's (Theorem 5; the least length is not proved, so no length columns); "
+          f"{count} generate(n) polygons per size (a fifth of that from 10^5 vertices)")
+    print(f"{'n':>8} {'paper more bends':>17} {'extra bends: 1/2/3+':>20} {'fewest ms':>10} "
+          f"{'paper ms':>9}")
+    for n in sizes:
+        polygons = _polygons_per_size(count, n)
+        more, extra, t_fewest, t_paper = 0, [0, 0, 0], 0.0, 0.0
+        for seed in range(polygons):
+            vertices = np.ascontiguousarray(generate(n - n % 2, seed=seed), np.float64)
+            fewest = _core.solve_timed(vertices, "rect", "optimal", None, "x")
+            paper = _core.solve_timed(vertices, "axis", "paper", None, "x")
+            t_fewest += fewest[4]
+            t_paper += paper[4]
+            if paper[1] > fewest[1]:
+                more += 1
+                extra[min(paper[1] - fewest[1], 3) - 1] += 1
+        print(f"{n:>8d} {more:>10d} of {polygons:<4d} {'/'.join(map(str, extra)):>20} "
+              f"{t_fewest / polygons * 1e3:>10.3f} {t_paper / polygons * 1e3:>9.3f}", flush=True)
+
+
 def main(argv: List[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m orthowatch.bench")
     parser.add_argument("--sizes", type=int, nargs="+", default=None)
@@ -265,6 +295,7 @@ def main(argv: List[str] | None = None) -> int:
     if args.optimal:
         optimal_table(args.sizes or OPTIMAL_SIZES, args.count)
         optimal_axis_table(args.sizes or OPTIMAL_SIZES, args.count)
+        fewest_bends_axis_table(args.sizes or OPTIMAL_SIZES, args.count)
         return 0
     if args.verify:
         verify_table(args.sizes or VERIFY_SIZES)

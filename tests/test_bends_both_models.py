@@ -127,3 +127,20 @@ def test_larger_polygons():
     """The construction is O(n); on larger polygons it is checked against brute_coverage only."""
     for i in range(30):
         check(orthowatch.generate(40 + 10 * i, seed=650000 + i).tolist())
+
+
+def test_no_axis_route_has_fewer_bends_than_theorem_5_allows():
+    """Every covering "axis" route has at least the "rect" optimum's bends: the library's own
+    "paper" and "heuristic" routes (verified by the CGAL checker, conftest.py) are no exception,
+    and the paper's has more on some polygons."""
+    more = 0
+    for i in range(200):
+        P = (orthowatch.generate(slabs=2 + i % 9, seed=670000 + i) if i % 2 else
+             np.array(column_polygon(680000 + i), dtype=np.int64))
+        fewest = orthowatch.solve(P, visibility="rect", algorithm="optimal",
+                                  orientation="x").bends
+        for algorithm in ("paper", "heuristic"):
+            route = orthowatch.solve(P, visibility="axis", algorithm=algorithm, orientation="x")
+            assert route.bends >= fewest, (P.tolist(), algorithm, route.points.tolist())
+            more += algorithm == "paper" and route.bends > fewest
+    assert more >= 10, more

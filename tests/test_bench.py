@@ -48,7 +48,7 @@ def test_bench_optimal_counts_add_up():
     for row in fewest_rows:
         more, of = int(row[1]), int(row[3])
         assert of == 6 and sum(int(v) for v in row[4].split("/")) == more <= of
-        assert float(row[5]) > 0 and float(row[6]) > 0
+        assert float(row[5]) > 0 and float(row[6]) > 0 and float(row[7]) > 0  # ms, ms, ratio
     for rows in (rect_rows, axis_rows):
         assert [int(r[0]) for r in rows] == [100, 1000]
         for row in rows:
@@ -57,4 +57,5 @@ def test_bench_optimal_counts_add_up():
             longer = int(row[5])
             assert of == 6 and sum(by) == more and more + longer <= of
             assert float(row[10]) > 0 and float(row[11]) > 0  # optimal ms, ns/vertex
+            assert float(row[-1]) > 0  # the optimum's time over one np.sum pass
     assert all(float(row[13]) > 0 for row in rect_rows)  # optimal from the wall, ms

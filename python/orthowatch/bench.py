@@ -169,6 +169,12 @@ def _wall_vertex(vertices: np.ndarray) -> Tuple[float, float]:
 _Timed = Tuple[np.ndarray, int, float, str, float]
 
 
+def _numpy_pass(vertices: np.ndarray) -> float:
+    """Seconds of one np.sum over the vertex array (best of three), timed next to the solve so
+    that the ratio of the two is measured in one run on this (noisy) machine."""
+    return _best_of(3, lambda: np.sum(vertices))
+
+
 class _PaperAgainstOptimum:
     """How often, and by how much, the paper's route is worse than the optimum on one size."""
 
@@ -176,13 +182,14 @@ class _PaperAgainstOptimum:
         self.more = self.longer = 0
         self.extra = [0, 0, 0]  # paper has 1 / 2 / 3+ more bends
         self.excess: List[float] = []  # relative excess length at equal bends
-        self.t_opt = self.t_paper = 0.0
+        self.t_opt = self.t_paper = self.t_numpy = 0.0
 
-    def add(self, optimal: _Timed, paper: _Timed) -> None:
+    def add(self, optimal: _Timed, paper: _Timed, numpy_s: float) -> None:
         o_pts, o_bends, _, _, o_s = optimal
         p_pts, p_bends, _, _, p_s = paper
         self.t_opt += o_s
         self.t_paper += p_s
+        self.t_numpy += numpy_s
         if p_bends > o_bends:
             self.more += 1
             self.extra[min(p_bends - o_bends, 3) - 1] += 1
@@ -199,10 +206,15 @@ class _PaperAgainstOptimum:
                 f"{self.t_opt / count * 1e3:>11.3f} {self.t_opt / count / n * 1e9:>10.1f} "
                 f"{self.t_paper / count * 1e3:>9.3f}")
 
+    def ratio(self) -> str:
+        """The optimum's time over one np.sum pass (both summed over the size's polygons)."""
+        return f"{self.t_opt / self.t_numpy:>15.1f}"
+
 
 _TABLE_HEAD = (f"{'n':>8} {'paper more bends':>17} {'extra bends: 1/2/3+':>20} "
                f"{'same bends, longer':>19} {'mean excess length':>19} {'optimal ms':>11} "
                f"{'ns/vertex':>10} {'paper ms':>9}")
+_RATIO_HEAD = f"{'optimal/np.sum':>15}"
 
 
 def _polygons_per_size(full_count: int, n: int) -> int:
@@ -217,8 +229,9 @@ def optimal_table(sizes: List[int], count: int) -> None:
     print(f"orthowatch.bench --optimal: visibility=rect, no start; {count} generate(n) polygons "
           "per size (a fifth of that from 10^5 vertices); extra = paper - optimum; C++ core "
           "time (mean); from wall: algorithm='optimal' from the lowest vertex of the leftmost "
-          "wall (Theorem 3)")
-    print(f"{_TABLE_HEAD} {'from wall ms':>13}")
+          "wall (Theorem 3); optimal/np.sum: the optimum's time over one np.sum pass over the "
+          "same array")
+    print(f"{_TABLE_HEAD} {'from wall ms':>13} {_RATIO_HEAD}")
     for n in sizes:
         polygons = _polygons_per_size(count, n)
         tally = _PaperAgainstOptimum()
@@ -226,10 +239,12 @@ def optimal_table(sizes: List[int], count: int) -> None:
         for seed in range(polygons):
             vertices = np.ascontiguousarray(generate(n - n % 2, seed=seed), np.float64)
             tally.add(_core.solve_timed(vertices, "rect", "optimal", None, "x"),
-                      _core.solve_timed(vertices, "rect", "paper", None, "x"))
+                      _core.solve_timed(vertices, "rect", "paper", None, "x"),
+                      _numpy_pass(vertices))
             t_wall += _core.solve_timed(vertices, "rect", "optimal", _wall_vertex(vertices),
                                         "x")[4]
-        print(f"{tally.row(n, polygons)} {t_wall / polygons * 1e3:>13.3f}", flush=True)
+        print(f"{tally.row(n, polygons)} {t_wall / polygons * 1e3:>13.3f} {tally.ratio()}",
+              flush=True)
 
 
 def optimal_axis_table(sizes: List[int], count: int) -> None:
@@ -240,8 +255,9 @@ def optimal_axis_table(sizes: List[int], count: int) -> None:
 
     print(f"orthowatch.bench --optimal: visibility=axis, start = the lowest vertex of the "
           f"leftmost wall (Theorem 4); {count} generate(n) polygons per size (a fifth of that "
-          "from 10^5 vertices); extra = paper - optimum; C++ core time (mean)")
-    print(_TABLE_HEAD)
+          "from 10^5 vertices); extra = paper - optimum; C++ core time (mean); optimal/np.sum "
+          "as above")
+    print(f"{_TABLE_HEAD} {_RATIO_HEAD}")
     for n in sizes:
         polygons = _polygons_per_size(count, n)
         tally = _PaperAgainstOptimum()
@@ -249,8 +265,9 @@ def optimal_axis_table(sizes: List[int], count: int) -> None:
             vertices = np.ascontiguousarray(generate(n - n % 2, seed=seed), np.float64)
             start = _wall_vertex(vertices)
             tally.add(_core.solve_timed(vertices, "axis", "optimal", start, "x"),
-                      _core.solve_timed(vertices, "axis", "paper", start, "x"))
-        print(tally.row(n, polygons), flush=True)
+                      _core.solve_timed(vertices, "axis", "paper", start, "x"),
+                      _numpy_pass(vertices))
+        print(f"{tally.row(n, polygons)} {tally.ratio()}", flush=True)
 
 
 def fewest_bends_axis_table(sizes: List[int], count: int) -> None:
@@ -261,23 +278,26 @@ def fewest_bends_axis_table(sizes: List[int], count: int) -> None:
 
     print(f"orthowatch.bench --optimal: visibility=axis, no start; the fewest bends are the "
           f"rect optimum's (Theorem 5; the least length is not proved, so no length columns); "
-          f"{count} generate(n) polygons per size (a fifth of that from 10^5 vertices)")
+          f"{count} generate(n) polygons per size (a fifth of that from 10^5 vertices); "
+          "fewest/np.sum: its time over one np.sum pass over the same array")
     print(f"{'n':>8} {'paper more bends':>17} {'extra bends: 1/2/3+':>20} {'fewest ms':>10} "
-          f"{'paper ms':>9}")
+          f"{'paper ms':>9} {'fewest/np.sum':>14}")
     for n in sizes:
         polygons = _polygons_per_size(count, n)
-        more, extra, t_fewest, t_paper = 0, [0, 0, 0], 0.0, 0.0
+        more, extra, t_fewest, t_paper, t_numpy = 0, [0, 0, 0], 0.0, 0.0, 0.0
         for seed in range(polygons):
             vertices = np.ascontiguousarray(generate(n - n % 2, seed=seed), np.float64)
             fewest = _core.solve_timed(vertices, "rect", "optimal", None, "x")
             paper = _core.solve_timed(vertices, "axis", "paper", None, "x")
+            t_numpy += _numpy_pass(vertices)
             t_fewest += fewest[4]
             t_paper += paper[4]
             if paper[1] > fewest[1]:
                 more += 1
                 extra[min(paper[1] - fewest[1], 3) - 1] += 1
         print(f"{n:>8d} {more:>10d} of {polygons:<4d} {'/'.join(map(str, extra)):>20} "
-              f"{t_fewest / polygons * 1e3:>10.3f} {t_paper / polygons * 1e3:>9.3f}", flush=True)
+              f"{t_fewest / polygons * 1e3:>10.3f} {t_paper / polygons * 1e3:>9.3f} "
+              f"{t_fewest / t_numpy:>14.1f}", flush=True)
 
 
 def main(argv: List[str] | None = None) -> int:

@@ -6,9 +6,9 @@ CI: 500 polygons of 1-8 slabs; the full sweep: 3,000.
 
 Conjecture 4 is false all the same: on the column polygons of tests/columns.py a search found
 optima where the sweep at one end also finishes the other end's watching (5 in 127,000
-polygons). Three of the counterexamples are kept below; their optimum is still a staircase
-(Conjecture 3). Conjecture 4' adds these *split* forms (``splits=True``) and is checked on 200
-column polygons in CI (3,000 in the full sweep).
+polygons). Three of the counterexamples are kept below; their optimum is still a staircase, as
+every float "axis" optimum is (Theorem 6). Conjecture 4' adds these *split* forms
+(``splits=True``) and is checked on 200 column polygons in CI (3,000 in the full sweep).
 """
 
 from __future__ import annotations

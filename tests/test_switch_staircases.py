@@ -7,14 +7,15 @@ segment, the eager follower from tau. Lemma 8 says every switch staircase lies i
 x-monotone with R's x-extent, and has no more bends and no more length than R. That is checked
 here on random covering "axis" routes (U-turns included).
 
-Lemma 8 would prove Conjecture 3 (some optimal "axis" route is a staircase) if some switch
-staircase of every covering route covered. That is only measured (at least 99 % of the routes
-here), and it is false in general: the second test keeps a route none of whose switch
-staircases covers, although the polygon's optimum is a staircase.
+Lemma 8 would have proved Conjecture 3 (some optimal "axis" route is a staircase; it is now
+Theorem 6, proved another way) if some switch staircase of every covering route covered. That
+is only measured (at least 99 % of the routes here), and it is false in general: the second
+test keeps a route none of whose switch staircases covers, although the polygon's optimum is a
+staircase.
 
-The third test measures the strong form of Conjecture 3 directly: for every covering route,
-the shortest covering staircase with at most as many bends (tests/staircase_dp.py, with a bend
-budget) is no longer.
+The third test measures the strong form of Conjecture 3, which is still open, directly: for
+every covering route, the shortest covering staircase with at most as many bends
+(tests/staircase_dp.py, with a bend budget) is no longer.
 """
 
 from __future__ import annotations

@@ -456,8 +456,17 @@ class _Instance:
 
     # --------------------------------------------------------------------- search
 
-    def solve(self, start_pt, max_bends):
-        """(bends, scaled integer length, visits with intervals) or None."""
+    def route_points(self, chosen):
+        """The route (candidate index pairs) of visits with their chosen intervals."""
+        route = []
+        for (c, kind, p, q), (_, _, l, r) in chosen:
+            o, pts, x = self.chords[c]
+            route.extend(pts[idx] for idx in _visit_path(x, kind, p, q, l, r))
+        return route
+
+    def solve(self, start_pt, max_bends, accept=None):
+        """(bends, scaled integer length, visits with intervals) or None. ``accept``, if given,
+        is a predicate on the route's index pairs; only routes it accepts are returned."""
         FULL = self.FULL
         reach, perp = self.reach, self.perp
         maxr = self.maxr
@@ -501,8 +510,10 @@ class _Instance:
                 def bb(j, ln, cov):
                     if j == k:
                         if cov == FULL and ln < best[0]:
-                            best[0] = ln
-                            best[1] = [(allv[i], chosen[i]) for i in range(len(allv))]
+                            found = [(allv[i], chosen[i]) for i in range(len(allv))]
+                            if accept is None or accept(self.route_points(found)):
+                                best[0] = ln
+                                best[1] = found
                         return
                     rest_len = suf_len[j + 1]
                     rest_cov = suf_cov[j + 1]
@@ -637,14 +648,16 @@ def _instance(ring, visibility, CX, CY):
 
 
 def optimum(polygon, visibility: str = "rect", start=None, max_bends=None, *,
-            midpoints: bool = True):
+            midpoints: bool = True, accept=None):
     """(bends, length, route) of an optimal covering route: minimum bends, then minimum length.
 
     ``start`` (fixed variant): a point on the boundary of P where the route must begin.
     ``max_bends``: give up (ValueError) if no covering route has at most this many bends; the
     default is a bound that is never reached.  ``midpoints=False`` searches the polygon's own
     coordinates (plus the start's) only; by the argument in the module docstring it gives the
-    same bends and length, which the tests check.
+    same bends and length, which the tests check. ``accept``, a predicate on a route (a list of
+    points), restricts the search to the routes it accepts; it must not depend on the direction
+    of travel in the float variant (a route and its reverse are searched once).
     """
     if visibility not in _VISIBILITIES:
         raise ValueError(f"visibility must be one of {_VISIBILITIES}, not {visibility!r}")
@@ -666,18 +679,15 @@ def optimum(polygon, visibility: str = "rect", start=None, max_bends=None, *,
         sp = (su, sv)
     if max_bends is None:
         max_bends = 4 * len(inst.chords) + 8
-    res = inst.solve(sp, max_bends)
+    def points(index_pairs):
+        return _simplify([(CX[u // 2], CY[v // 2]) for u, v in index_pairs])
+
+    predicate = None if accept is None else (lambda index_pairs: accept(points(index_pairs)))
+    res = inst.solve(sp, max_bends, predicate)
     if res is None:
         raise ValueError(f"no covering route with at most {max_bends} bends")
     b, ln, chosen = res
-    route = []
-    for (c, kind, p, q), (_, _, l, r) in chosen:
-        o, pts, x = inst.chords[c]
-        for idx in _visit_path(x, kind, p, q, l, r):
-            u, v = pts[idx]
-            pt = (CX[u // 2], CY[v // 2])
-            route.append(pt)
-    route = _simplify(route)
+    route = points(inst.route_points(chosen))
     length = Fraction(ln, inst.den)
     assert route_length(route) == length, (route, length)
     assert max(len(route) - 2, 0) == b, (route, b)

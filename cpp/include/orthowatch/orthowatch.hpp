@@ -220,9 +220,10 @@ inline solution paper_solution(const double* xy, std::size_t n, const solve_opti
 inline void check_optimal_applies(const solve_options& options) {
   if (options.model == visibility::axis && !options.start)
     throw invalid_argument_error(
-        "algorithm 'optimal' under visibility 'axis' is proved and implemented only for a start "
-        "point on an end wall so far (docs/optimal.md, Theorem 4); without a start point use "
-        "algorithm 'heuristic' or 'paper'");
+        "algorithm 'optimal' under visibility 'axis' is implemented only for a start point on "
+        "an end wall so far (docs/optimal.md, Theorem 4); without a start point its optimum is "
+        "proved to be a staircase (Theorem 6), but no near-linear programme for it exists yet: "
+        "use algorithm 'heuristic' or 'paper'");
 }
 
 // The interval [lo, hi] as text.

@@ -70,8 +70,9 @@ def _path_through(interval, g, corridor):
 
 
 def consolidated(cols, a, b, s, m, g, late=False):
-    """Lemma 12's route, as points; with ``late`` (the control), L is passed at x = m instead,
-    just before R', and the path at x = s is a single point."""
+    """Lemma 12's route, as points, with the segment counts of its two vertical paths. With
+    ``late`` (the control), L is passed at x = m together with R', and the path at x = s only
+    joins the first run to g."""
     left, right = _end_intervals(cols, a, b)
     if late:
         right = _hull([left, right])

@@ -111,59 +111,65 @@ def _polygon(i):
     return orthowatch.generate(slabs=1 + i % 8, seed=6200 + i).tolist()
 
 
-def test_lemma_12_consolidated_routes_cover():
-    rng = random.Random(12)
-    tally = {"routes": 0, "built": 0, "brute checked": 0, "two-sided paths": 0,
-             "control": 0, "control broke": 0, "no run": 0, "no run broke": 0}
+def _covering_routes(seed, fewest_segments):
+    """(P, ring, cols, R, span) for random covering "axis" routes with a vertical segment; span
+    is the x-range of R's vertical segments."""
+    rng = random.Random(seed)
     for i in range(N_POLYGONS):
         P = _polygon(i)
         ring = as_fraction_ring(P)
         cols = columns(ring)
-        heights = _grid_heights(cols)
         for _ in range(ROUTES_PER_POLYGON):
-            R = random_route(rng, ring, cols, rng.randint(1, 10))
+            R = random_route(rng, ring, cols, rng.randint(fewest_segments, 10))
             R = simplify([(Fr(x), Fr(y)) for x, y in R])
             span = _vertical_range(R)
-            if span is None or not covers_by_end_constraints(ring, R, "axis"):
-                continue
-            tally["routes"] += 1
-            a, b = min(p[0] for p in R), max(p[0] for p in R)
-            s, m = span
-            left, right = _end_intervals(cols, a, b)
-            # (i): every left height is watchable at s, every right one at m
-            assert left is None or _in_k(cols, a, s, left), (P, R)
-            assert right is None or _in_k(cols, m, b, right), (P, R)
-            for s2 in sorted({a, s}):
-                for m2 in sorted({m, b}):
-                    if s2 < m2:
-                        k = _corridor(cols, s2, m2)
-                        gs = [y for y in heights if k[0] <= y <= k[1]]
-                    else:
-                        section = _column_at(cols, s2)
-                        gs = [y for y in heights if section[0] <= y <= section[1]]
-                    for g in gs:
-                        C, na, nb = consolidated(cols, a, b, s2, m2, g)
-                        tally["built"] += 1
-                        assert inside(cols, C), (P, R, C)
-                        assert (min(p[0] for p in C), max(p[0] for p in C)) == (a, b), (P, R, C)
-                        assert na <= 2 and nb <= 2, (P, R, C)
-                        tally["two-sided paths"] += na == 2 or nb == 2
-                        assert _segments(C) <= (s2 > a) + na + (s2 < m2) + nb + (m2 < b) <= 7
-                        assert route_length(C) == (b - a) + _vertical_length(C), (P, R, C)
-                        assert covers_by_end_constraints(ring, C, "axis"), (P, R, C)
-                        if tally["built"] % 7 == 0:  # the independent checker on a sample
-                            assert covers(P, C, "axis"), (P, R, C)
-                            tally["brute checked"] += 1
-                        if left is not None and s2 < m2 and tally["control"] < 3000:
-                            D, _, _ = consolidated(cols, a, b, s2, m2, g, late=True)
-                            if inside(cols, D):
-                                tally["control"] += 1
-                                tally["control broke"] += not covers_by_end_constraints(
-                                    ring, D, "axis")
-                        if s2 > a and tally["no run"] < 3000:  # the second control
-                            tally["no run"] += 1
-                            tally["no run broke"] += not covers_by_end_constraints(
-                                ring, C[1:], "axis")
+            if span is not None and covers_by_end_constraints(ring, R, "axis"):
+                yield P, ring, cols, R, span
+
+
+def test_lemma_12_consolidated_routes_cover():
+    tally = {"routes": 0, "built": 0, "brute checked": 0, "two-sided paths": 0,
+             "control": 0, "control broke": 0, "no run": 0, "no run broke": 0}
+    for P, ring, cols, R, span in _covering_routes(12, 1):
+        heights = _grid_heights(cols)
+        tally["routes"] += 1
+        a, b = min(p[0] for p in R), max(p[0] for p in R)
+        s, m = span
+        left, right = _end_intervals(cols, a, b)
+        # (i): every left height is watchable at s, every right one at m
+        assert left is None or _in_k(cols, a, s, left), (P, R)
+        assert right is None or _in_k(cols, m, b, right), (P, R)
+        for s2 in sorted({a, s}):
+            for m2 in sorted({m, b}):
+                if s2 < m2:
+                    k = _corridor(cols, s2, m2)
+                    gs = [y for y in heights if k[0] <= y <= k[1]]
+                else:
+                    section = _column_at(cols, s2)
+                    gs = [y for y in heights if section[0] <= y <= section[1]]
+                for g in gs:
+                    C, na, nb = consolidated(cols, a, b, s2, m2, g)
+                    tally["built"] += 1
+                    assert inside(cols, C), (P, R, C)
+                    assert (min(p[0] for p in C), max(p[0] for p in C)) == (a, b), (P, R, C)
+                    assert na <= 2 and nb <= 2, (P, R, C)
+                    tally["two-sided paths"] += na == 2 or nb == 2
+                    assert _segments(C) <= (s2 > a) + na + (s2 < m2) + nb + (m2 < b) <= 7
+                    assert route_length(C) == (b - a) + _vertical_length(C), (P, R, C)
+                    assert covers_by_end_constraints(ring, C, "axis"), (P, R, C)
+                    if tally["built"] % 7 == 0:  # the independent checker on a sample
+                        assert covers(P, C, "axis"), (P, R, C)
+                        tally["brute checked"] += 1
+                    if left is not None and s2 < m2 and tally["control"] < 3000:
+                        D, _, _ = consolidated(cols, a, b, s2, m2, g, late=True)
+                        if inside(cols, D):
+                            tally["control"] += 1
+                            tally["control broke"] += not covers_by_end_constraints(
+                                ring, D, "axis")
+                    if s2 > a and tally["no run"] < 3000:  # the second control
+                        tally["no run"] += 1
+                        tally["no run broke"] += not covers_by_end_constraints(
+                            ring, C[1:], "axis")
     log.info("Lemma 12 on random covering routes: %s", tally)
     assert tally["routes"] >= (6000 if FULL else 1200), tally
     assert tally["built"] >= 4 * tally["routes"], tally
@@ -211,45 +217,35 @@ def test_domination_competitor_of_the_hook_covers():
     q1 in K(s, b) (or the same with q0 and q1 swapped), and [q0, q1] holds every left height
     that the verticals right of s watch. Then run(q0: a -> s), V(s: q0 -> q1), run(q1: s -> b)
     and a vertical path at b through the right heights those verticals watch covers."""
-    rng = random.Random(6)
     tally = {"routes": 0, "premises": 0, "at most 4 segments": 0, "control": 0,
              "control broke": 0}
-    for i in range(N_POLYGONS):
-        P = _polygon(i)
-        ring = as_fraction_ring(P)
-        cols = columns(ring)
-        for _ in range(ROUTES_PER_POLYGON):
-            R = random_route(rng, ring, cols, rng.randint(2, 10))
-            R = simplify([(Fr(x), Fr(y)) for x, y in R])
-            span = _vertical_range(R)
-            if span is None or not covers_by_end_constraints(ring, R, "axis"):
+    for P, ring, cols, R, span in _covering_routes(6, 2):
+        a, b = min(p[0] for p in R), max(p[0] for p in R)
+        s = span[0]
+        if not a < s < b:
+            continue
+        tally["routes"] += 1
+        verticals = [(p[0], min(p[1], q[1]), max(p[1], q[1]))
+                     for p, q in zip(R, R[1:]) if p[0] == q[0] and p[1] != q[1]]
+        q0 = min(v[1] for v in verticals if v[0] == s)
+        q1 = max(v[2] for v in verticals if v[0] == s)
+        later = [_watched(cols, a, b, *v) for v in verticals if v[0] > s]
+        left_hull = _hull([w[0] for w in later])
+        right_hull = _hull([w[1] for w in later])
+        holds = left_hull is None or q0 <= left_hull[0] <= left_hull[1] <= q1
+        for run, top in ((q0, q1), (q1, q0)):
+            if not (_in_k(cols, a, s, [run]) and _in_k(cols, s, b, [top])):
                 continue
-            a, b = min(p[0] for p in R), max(p[0] for p in R)
-            s = span[0]
-            if not a < s < b:
+            C = _top_route(cols, a, b, s, run, top, right_hull)
+            assert inside(cols, C), (P, R, C)
+            if not holds:  # the control: left heights watched right of s and outside Q
+                tally["control"] += 1
+                tally["control broke"] += not covers_by_end_constraints(ring, C, "axis")
                 continue
-            tally["routes"] += 1
-            verticals = [(p[0], min(p[1], q[1]), max(p[1], q[1]))
-                         for p, q in zip(R, R[1:]) if p[0] == q[0] and p[1] != q[1]]
-            q0 = min(v[1] for v in verticals if v[0] == s)
-            q1 = max(v[2] for v in verticals if v[0] == s)
-            later = [_watched(cols, a, b, *v) for v in verticals if v[0] > s]
-            left_hull = _hull([w[0] for w in later])
-            right_hull = _hull([w[1] for w in later])
-            holds = left_hull is None or q0 <= left_hull[0] <= left_hull[1] <= q1
-            for run, top in ((q0, q1), (q1, q0)):
-                if not (_in_k(cols, a, s, [run]) and _in_k(cols, s, b, [top])):
-                    continue
-                C = _top_route(cols, a, b, s, run, top, right_hull)
-                assert inside(cols, C), (P, R, C)
-                if not holds:  # the control: left heights watched right of s and outside Q
-                    tally["control"] += 1
-                    tally["control broke"] += not covers_by_end_constraints(ring, C, "axis")
-                    continue
-                tally["premises"] += 1
-                tally["at most 4 segments"] += _segments(C) <= 4
-                assert covers_by_end_constraints(ring, C, "axis"), (P, R, C)
-                assert covers(P, C, "axis"), (P, R, C)
+            tally["premises"] += 1
+            tally["at most 4 segments"] += _segments(C) <= 4
+            assert covers_by_end_constraints(ring, C, "axis"), (P, R, C)
+            assert covers(P, C, "axis"), (P, R, C)
     log.info("the hook's competitor on random covering routes: %s", tally)
     assert tally["premises"] >= (1000 if FULL else 200), tally
     assert tally["control"] >= 10, tally

@@ -679,6 +679,7 @@ def optimum(polygon, visibility: str = "rect", start=None, max_bends=None, *,
         sp = (su, sv)
     if max_bends is None:
         max_bends = 4 * len(inst.chords) + 8
+
     def points(index_pairs):
         return _simplify([(CX[u // 2], CY[v // 2]) for u, v in index_pairs])
 

@@ -68,3 +68,32 @@ def column_polygon(seed: int, max_columns: int = 14) -> List[Point]:
     rng = random.Random(seed)
     count = rng.randint(1, max_columns)
     return ring_from_columns(*random_columns(rng, count, rng.choice([4, 8, 16, 30])))
+
+
+def _nest_one_end(rng: random.Random, xs: List[int], cols: List[Column], left: bool) -> None:
+    """Adds 1-3 columns at one end, each inside its neighbour, so that the end nests."""
+    for _ in range(rng.randint(1, 3)):
+        lo, hi = cols[0] if left else cols[-1]
+        if hi - lo < 3:
+            return
+        new_lo = rng.randint(lo, lo + (hi - lo) // 2 - 1) if rng.random() < 0.7 else lo + 1
+        new_hi = rng.randint(max(new_lo + 1, hi - (hi - lo) // 2 + 1), hi)
+        if (new_lo, new_hi) == (lo, hi):
+            new_lo = lo + 1
+        width = rng.randint(1, 3)
+        if left:
+            cols.insert(0, (new_lo, new_hi))
+            xs.insert(0, xs[0] - width)
+        else:
+            cols.append((new_lo, new_hi))
+            xs.append(xs[-1] + width)
+
+
+def two_sided_polygon(seed: int) -> List[Point]:
+    """A corridor of 2-7 random columns (heights up to 8-24) with 1-3 nested columns added at
+    each end, so that routes must watch both ends from inside (docs/optimal.md, Conjecture 4')."""
+    rng = random.Random(seed)
+    xs, cols = random_columns(rng, rng.randint(2, 7), rng.randint(8, 24))
+    _nest_one_end(rng, xs, cols, left=True)
+    _nest_one_end(rng, xs, cols, left=False)
+    return ring_from_columns(xs, cols)

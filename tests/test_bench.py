@@ -39,17 +39,13 @@ def test_bench_optimal_counts_add_up():
          "--count", "6"],
         check=True, capture_output=True, text=True,
     ).stdout.splitlines()
-    # Three tables: "rect" without a start (two title lines, then a row per size), "axis" from
-    # the leftmost wall, and "axis" without a start against the fewest bends (Theorem 5).
+    # Three tables of the same columns, each two title lines and a row per size: "rect" without
+    # a start, "axis" from the leftmost wall, "axis" without a start (Theorem 7).
     rect_rows = [line.split() for line in out[2:4]]
     axis_rows = [line.split() for line in out[6:8]]
-    fewest_rows = [line.split() for line in out[10:12]]
-    assert "visibility=axis" in out[4] and "Theorem 5" in out[8] and len(out) == 12
-    for row in fewest_rows:
-        more, of = int(row[1]), int(row[3])
-        assert of == 6 and sum(int(v) for v in row[4].split("/")) == more <= of
-        assert float(row[5]) > 0 and float(row[6]) > 0 and float(row[7]) > 0  # ms, ms, ratio
-    for rows in (rect_rows, axis_rows):
+    float_rows = [line.split() for line in out[10:12]]
+    assert "visibility=axis" in out[4] and "Theorem 7" in out[8] and len(out) == 12
+    for rows in (rect_rows, axis_rows, float_rows):
         assert [int(r[0]) for r in rows] == [100, 1000]
         for row in rows:
             more, of = int(row[1]), int(row[3])

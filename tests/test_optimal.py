@@ -133,14 +133,11 @@ def test_optimal_handles_all_distinct_heights():
     assert (route.bends, exact_length(route.points)) == (bends, length)
 
 
-@pytest.mark.parametrize("options", [
-    {"visibility": "axis"},
-    {"start": (1, 1.5)},  # on the boundary, in neither box of Theorem 3
-])
-def test_optimal_refuses_what_is_not_proved(options):
+def test_optimal_refuses_what_is_not_proved():
     Z = [(0, 0), (2, 0), (2, 2), (3, 2), (3, 3), (1, 3), (1, 1), (0, 1)]
     with pytest.raises(orthowatch.InvalidArgumentError, match="docs/optimal.md"):
-        orthowatch.solve(Z, algorithm="optimal", **options)
+        # on the boundary, in neither box of Theorem 3
+        orthowatch.solve(Z, algorithm="optimal", start=(1, 1.5))
 
 
 def test_optimal_refuses_non_monotone_polygons():
@@ -159,7 +156,8 @@ def test_cli_runs_the_optimal_algorithm(tmp_path):
     assert result["algorithm"] == "optimal"
     assert result["bends"] == 0 and result["length"] == 1.0
     bad = subprocess.run([sys.executable, "-m", "orthowatch", "solve", str(path), "--algorithm",
-                          "optimal", "--visibility", "axis"], capture_output=True, text=True)
+                          "optimal", "--start", "1.5", "0"],  # in neither box of Theorem 3
+                         capture_output=True, text=True)
     assert bad.returncode == 2
     assert len(bad.stderr.strip().splitlines()) == 1 and "optimal" in bad.stderr
 

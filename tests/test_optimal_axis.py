@@ -3,8 +3,8 @@
 Lemma 7: from a start s on the leftmost wall some optimal route is a staircase going right.
 Theorem 4: the best one is a chain route with one of two tails, which the C++ core
 (optimal_axis.hpp) reads off Theorem 2's entries in O(n). A start on the rightmost wall is the
-mirror image. Other starts, and "axis" without a start, are refused (nothing is proved for them
-yet).
+mirror image. Other starts are refused (nothing is proved for them yet); "axis" without a start
+is tests/test_optimal_axis_float.py.
 
 - Against the exact brute force (tests/brute_optimal.py, which searches every route from s):
   equal bends and exactly equal length, the route starting at s and covering (brute_coverage,
@@ -145,8 +145,6 @@ def _y_monotone(P):
 
 def test_optimal_axis_refuses_what_is_not_proved():
     Z = [(0, 0), (2, 0), (2, 2), (3, 2), (3, 3), (1, 3), (1, 1), (0, 1)]
-    with pytest.raises(orthowatch.InvalidArgumentError, match="Theorem 4"):
-        orthowatch.solve(Z, visibility="axis", algorithm="optimal")  # no start
     with pytest.raises(orthowatch.InvalidArgumentError,
                        match=r"start \(1, 1.5\) lies on neither of \{0\} x \[0, 1\], "
                              r"\{3\} x \[2, 3\] \(x frame\)"):

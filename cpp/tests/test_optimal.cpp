@@ -1,7 +1,7 @@
 // algorithm::optimal (orthowatch/optimal.hpp): the examples, worked out by hand with
 // docs/optimal.md, Corollary 1; random chains against the plain programme over every height,
-// without a start and from the end walls (Theorem 3); coverage checked with covers.hpp; the
-// unsupported cases.
+// without a start and from the end walls (Theorem 3); "axis" from the end walls (Theorem 4) and
+// without a start (Theorem 7); coverage checked with covers.hpp; the unsupported cases.
 //
 // The chain programme asserts Theorem 2's claims (ii) and (iii) as it goes: keep them on here.
 #undef NDEBUG
@@ -333,13 +333,45 @@ TEST_CASE("Theorem 4: \"axis\" from a start on an end wall") {
   CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, o), orthowatch::invalid_argument_error);
 }
 
+TEST_CASE("Theorem 7: \"axis\" without a start, and its state limit") {
+  orthowatch::solve_options o;
+  o.method = orthowatch::algorithm::optimal;
+  o.model = visibility::axis;
+  o.frame = orthowatch::orientation::x;
+  auto axis_covers = [](const std::vector<double>& xy, const orthowatch::route& r) {
+    const auto ring = orthowatch::ring::from_xy(xy.data(), xy.size() / 2);
+    return orthowatch::covers(ring, r.points, visibility::axis);
+  };
+  // Z: A = 2 >= B = 1. The watch segments of the ends x_1 = x_2 = 1 are the heights 0 and 1 of
+  // the column left of x = 1 and 2 and 3 of the one right of x = 2; one vertical segment at
+  // x = 1 through [0, 3] meets all four: no bend, length 3.
+  const auto z = test::flat({{0, 0}, {2, 0}, {2, 2}, {3, 2}, {3, 3}, {1, 3}, {1, 1}, {0, 1}});
+  const auto vertical = orthowatch::solve(z.data(), 8, o);
+  CHECK(vertical.bends() == 0);
+  CHECK(vertical.length() == 3.0);
+  CHECK(axis_covers(z, vertical));
+  // docs/optimal.md's counterexample to Conjecture 4: with the ends 4 and 12, L = [0, 3] and
+  // R' = [2, 5], and the chords at heights 2 and 3 from x = 4 reach x = 15, past 12. So
+  // (4, 0) -> (4, 2) -> (12, 2) -> (12, 5) meets all four watch segments: 2 bends, length 13.
+  // (4, 0) -> (4, 3) -> (12, 3) -> (12, 5) costs the same; either may be returned.
+  const auto c4 = test::flat({{0, 0}, {4, 0}, {4, 1}, {6, 1}, {6, 2}, {15, 2}, {15, 4}, {18, 4},
+                              {18, 5}, {12, 5}, {12, 4}, {11, 4}, {11, 3}, {9, 3}, {9, 4}, {7, 4},
+                              {7, 3}, {6, 3}, {6, 4}, {4, 4}, {4, 3}, {3, 3}, {3, 1}, {0, 1}});
+  const auto split = orthowatch::solve(c4.data(), 24, o);
+  CHECK(split.bends() == 2);
+  CHECK(split.length() == 13.0);
+  CHECK(axis_covers(c4, split));
+  // The programme gives up with invalid_argument_error once it has settled its limit of states.
+  const auto ring = orthowatch::ring::from_xy(c4.data(), 24);
+  const orthowatch::slabs s = orthowatch::decompose_x_monotone(ring);
+  CHECK(orthowatch::optimal_route_axis(s, 1000).points == split.points);
+  CHECK_THROWS_AS(orthowatch::optimal_route_axis(s, 5), orthowatch::invalid_argument_error);
+}
+
 TEST_CASE("unsupported cases raise invalid_argument_error, other polygons not_monotone_error") {
   const auto z = test::flat({{0, 0}, {2, 0}, {2, 2}, {3, 2}, {3, 3}, {1, 3}, {1, 1}, {0, 1}});
   orthowatch::solve_options o;
   o.method = orthowatch::algorithm::optimal;
-  o.model = visibility::axis;
-  CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, o), orthowatch::invalid_argument_error);
-  o.model = visibility::rect;
   // (1, 1.5) is on the boundary but in neither U_L = [0, 2] x [0, 1] nor U_R = [1, 3] x [2, 3].
   o.start = point{1, 1.5};
   CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, o), orthowatch::invalid_argument_error);

@@ -178,11 +178,12 @@ def solve(
     ``"heuristic"`` (the paper's route simplified while an exact coverage test allows; best
     effort, not optimal, at most 2000 vertices: docs/heuristic.md) or ``"optimal"`` (fewest bends,
     then least length, over all routes; proved and implemented so far for x- or y-monotone
-    polygons, in O(n): under ``visibility="rect"`` without ``start`` or from a ``start`` that
+    polygons: in O(n) under ``visibility="rect"`` without ``start`` or from a ``start`` that
     sees all of P on one side of it (x <= A with y in the leftmost column's interval, or x >= B
-    with y in the rightmost column's: docs/optimal.md, Theorem 3); under ``"axis"`` from a
-    ``start`` on the leftmost or the rightmost wall (Theorem 4); other cases raise
-    InvalidArgumentError);
+    with y in the rightmost column's: docs/optimal.md, Theorem 3), and under ``"axis"`` from a
+    ``start`` on the leftmost or the rightmost wall (Theorem 4); under ``"axis"`` without
+    ``start`` by an exact polynomial programme (Theorem 7), which stops after 2^25 steps;
+    other cases raise InvalidArgumentError);
     ``start`` (fixed variant) is a point on the boundary of P where the route must begin.
     ``orientation``: ``"x"`` solves the polygon as given (x-monotone, else a path polygon of its
     vertical decomposition); ``"y"`` with x and y swapped (y-monotone, else a path polygon of its

@@ -23,9 +23,8 @@ than ``algorithm="optimal"`` (and how many more), how often it has as many bends
 time of ``algorithm="optimal"`` from the lowest vertex of the leftmost wall (a start that sees
 all of P on one side of it: docs/optimal.md, Theorem 3). A second table does the same under
 "axis" from that start (docs/optimal.md, Theorem 4), the paper's route also from it. A third
-compares the paper's "axis" route without a start with the fewest bends a covering route can
-have, which Theorem 5 proves equal to the "rect" optimum's (the least length there is not
-proved yet, so only bends are compared).
+does the same under "axis" without a start (Theorem 7, an exact polynomial programme; a size
+beyond its state limit prints that it was refused).
 
 ``python -m orthowatch.bench --verify`` prints instead, for n = 10^2 ... 10^5, the time of
 ``orthowatch.verify`` (exact, CGAL) on the paper's route under both models (target: <= 2 s at
@@ -270,34 +269,37 @@ def optimal_axis_table(sizes: List[int], count: int) -> None:
         print(f"{tally.row(n, polygons)} {tally.ratio()}", flush=True)
 
 
-def fewest_bends_axis_table(sizes: List[int], count: int) -> None:
-    """The paper's route under "axis" without a start against the fewest bends (Theorem 5: the
-    "rect" optimum's), on generated polygons."""
+def optimal_axis_float_table(sizes: List[int], count: int) -> None:
+    """The paper's route against the optimum under "axis" without a start (docs/optimal.md,
+    Theorem 7: an exact programme, polynomial, refused beyond a state limit), on generated
+    polygons. A size whose every polygon is refused prints one line saying so."""
     from . import _core
+    from ._errors import InvalidArgumentError
     from ._generate import generate
 
-    print(f"orthowatch.bench --optimal: visibility=axis, no start; the fewest bends are the "
-          f"rect optimum's (Theorem 5; the least length is not proved, so no length columns); "
-          f"{count} generate(n) polygons per size (a fifth of that from 10^5 vertices); "
-          "fewest/np.sum: its time over one np.sum pass over the same array")
-    print(f"{'n':>8} {'paper more bends':>17} {'extra bends: 1/2/3+':>20} {'fewest ms':>10} "
-          f"{'paper ms':>9} {'fewest/np.sum':>14}")
+    print(f"orthowatch.bench --optimal: visibility=axis, no start (Theorem 7); {count} "
+          "generate(n) polygons per size (a fifth of that from 10^5 vertices); extra = paper - "
+          "optimum; C++ core time (mean over the polygons solved); optimal/np.sum as above")
+    print(f"{_TABLE_HEAD} {_RATIO_HEAD}")
     for n in sizes:
         polygons = _polygons_per_size(count, n)
-        more, extra, t_fewest, t_paper, t_numpy = 0, [0, 0, 0], 0.0, 0.0, 0.0
+        tally = _PaperAgainstOptimum()
+        refused = 0
         for seed in range(polygons):
             vertices = np.ascontiguousarray(generate(n - n % 2, seed=seed), np.float64)
-            fewest = _core.solve_timed(vertices, "rect", "optimal", None, "x")
-            paper = _core.solve_timed(vertices, "axis", "paper", None, "x")
-            t_numpy += _numpy_pass(vertices)
-            t_fewest += fewest[4]
-            t_paper += paper[4]
-            if paper[1] > fewest[1]:
-                more += 1
-                extra[min(paper[1] - fewest[1], 3) - 1] += 1
-        print(f"{n:>8d} {more:>10d} of {polygons:<4d} {'/'.join(map(str, extra)):>20} "
-              f"{t_fewest / polygons * 1e3:>10.3f} {t_paper / polygons * 1e3:>9.3f} "
-              f"{t_fewest / t_numpy:>14.1f}", flush=True)
+            try:
+                optimal = _core.solve_timed(vertices, "axis", "optimal", None, "x")
+            except InvalidArgumentError:  # beyond the programme's step limit
+                refused += 1
+                continue
+            tally.add(optimal, _core.solve_timed(vertices, "axis", "paper", None, "x"),
+                      _numpy_pass(vertices))
+        if refused == polygons:
+            print(f"{n:>8d} all {polygons} refused: more steps than the programme's limit",
+                  flush=True)
+            continue
+        note = f" ({refused} refused)" if refused else ""
+        print(f"{tally.row(n, polygons - refused)} {tally.ratio()}{note}", flush=True)
 
 
 def main(argv: List[str] | None = None) -> int:
@@ -315,7 +317,7 @@ def main(argv: List[str] | None = None) -> int:
     if args.optimal:
         optimal_table(args.sizes or OPTIMAL_SIZES, args.count)
         optimal_axis_table(args.sizes or OPTIMAL_SIZES, args.count)
-        fewest_bends_axis_table(args.sizes or OPTIMAL_SIZES, args.count)
+        optimal_axis_float_table(args.sizes or OPTIMAL_SIZES, args.count)
         return 0
     if args.verify:
         verify_table(args.sizes or VERIFY_SIZES)

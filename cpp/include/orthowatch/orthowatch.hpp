@@ -19,6 +19,7 @@
 #include "heuristic.hpp"
 #include "optimal.hpp"
 #include "optimal_axis.hpp"
+#include "optimal_axis_float.hpp"
 #include "paper.hpp"
 #include "path.hpp"
 #include "polygon.hpp"
@@ -36,9 +37,9 @@ inline constexpr const char* version = "0.1.0";
 // paper: the seed paper's method (docs/paper-algorithm.md). heuristic: the paper's route,
 // simplified while an exact coverage test allows (heuristic.hpp, docs/heuristic.md); best effort,
 // not optimal. optimal: fewest bends, then least length, over all routes (optimal.hpp,
-// optimal_axis.hpp, docs/optimal.md); so far proved and implemented for "rect", without a start
-// point or from a start that sees all of P on one side of it, and for "axis" from a start on an
-// end wall.
+// optimal_axis.hpp, optimal_axis_float.hpp, docs/optimal.md); so far proved and implemented
+// without a start point (for "axis" by a polynomial programme, with a size limit), for "rect"
+// from a start that sees all of P on one side of it, and for "axis" from a start on an end wall.
 enum class algorithm { paper, heuristic, optimal };
 
 inline const char* algorithm_name(algorithm a) {
@@ -217,15 +218,6 @@ inline solution paper_solution(const double* xy, std::size_t n, const solve_opti
   return {std::move(in_x->path), orientation::x};
 }
 
-inline void check_optimal_applies(const solve_options& options) {
-  if (options.model == visibility::axis && !options.start)
-    throw invalid_argument_error(
-        "algorithm 'optimal' under visibility 'axis' is implemented only for a start point on "
-        "an end wall so far (docs/optimal.md, Theorem 4); without a start point its optimum is "
-        "proved to be a staircase (Theorem 6), but no near-linear programme for it exists yet: "
-        "use algorithm 'heuristic' or 'paper'");
-}
-
 // The interval [lo, hi] as text.
 inline std::string interval_text(double lo, double hi) {
   return "[" + format_number(lo) + ", " + format_number(hi) + "]";
@@ -266,7 +258,8 @@ struct framed_optimum {
 inline framed_optimum optimal_in_x_frame(const ring& r, const std::optional<point>& start,
                                          visibility model, bool swap = false) {
   const slabs s = decompose_x_monotone(r);
-  if (!start) return {optimal_route_rect(s), {}};  // "axis" without a start is refused before
+  if (!start)
+    return {model == visibility::rect ? optimal_route_rect(s) : optimal_route_axis(s), {}};
   check_start(r, *start);
   std::optional<route> found = model == visibility::rect ? optimal_route_rect_from(s, *start)
                                                          : optimal_route_axis_from(s, *start);
@@ -307,12 +300,11 @@ inline invalid_argument_error start_not_proved(point start, visibility model,
       " lies in none of " + covered + "; use algorithm 'heuristic' or 'paper'");
 }
 
-// Theorems 1, 3 and 4 are about every route in P, so one monotone frame is enough: x when the
+// Theorems 1, 3, 4 and 6 are about every route in P, so one monotone frame is enough: x when the
 // polygon is x-monotone, else y when it is y-monotone. With a start point, a polygon monotone in
 // both is tried in the y frame too when the x frame's theorem does not cover the start. Path
 // polygons are not covered by the theory yet.
 inline solution optimal_solution(const double* xy, std::size_t n, const solve_options& options) {
-  check_optimal_applies(options);
   const std::optional<point>& start = options.start;
   std::string refused_in_x;
   if (options.frame != orientation::y) {

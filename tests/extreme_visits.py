@@ -1,6 +1,7 @@
 """Lemma 13 of docs/optimal.md ("axis": the extreme heights suffice), and the programme it gives.
 
-Independent of the solver: standard library only; it never imports ``orthowatch``.
+Independent of the solver: standard library and tests/end_constraints.py only; it never imports
+``orthowatch``.
 
 Lemma 13.  Under "axis", a connected route R inside P with x-extent [a, b] covers P iff
 - a = x_min, or the columns left of a nest (each one's interval lies in K(e, a),
@@ -31,24 +32,9 @@ from __future__ import annotations
 import heapq
 from fractions import Fraction
 
+from end_constraints import columns as _columns
+
 __all__ = ["covers_by_extremes", "best_staircase_by_extremes", "extreme_targets"]
-
-
-def _columns(ring):
-    """[(x0, x1, l, u)] of an x-monotone orthogonal ring of Fraction points."""
-    xs = sorted({p[0] for p in ring})
-    n = len(ring)
-    out = []
-    for x0, x1 in zip(xs, xs[1:]):
-        xm = (x0 + x1) / 2
-        ys = sorted(ring[i][1] for i in range(n)
-                    if ring[i][1] == ring[(i + 1) % n][1]
-                    and min(ring[i][0], ring[(i + 1) % n][0]) < xm
-                    < max(ring[i][0], ring[(i + 1) % n][0]))
-        if len(ys) != 2:
-            raise ValueError("polygon is not x-monotone")
-        out.append((x0, x1, ys[0], ys[1]))
-    return out
 
 
 def _in_corridor(cols, s, t, y):

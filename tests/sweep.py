@@ -47,6 +47,16 @@ def boundary_starts(vertices: np.ndarray, seed: int, count: int = 4) -> List[Tup
     return starts
 
 
+def remapped(vertices: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """The polygon with each axis remapped by a random increasing map with non-integer steps
+    (0.1 to 3.0 between consecutive values): the same shape in non-integer coordinates."""
+    maps = []
+    for axis in (0, 1):
+        values = np.unique(vertices[:, axis])
+        maps.append(dict(zip(values, np.cumsum(rng.uniform(0.1, 3.0, len(values))))))
+    return np.array([[maps[0][a], maps[1][b]] for a, b in vertices])
+
+
 def exact_length(points: Sequence[Sequence[float]]) -> Fraction:
     total = Fraction(0)
     for (x0, y0), (x1, y1) in zip(points, points[1:]):

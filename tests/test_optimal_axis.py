@@ -32,7 +32,7 @@ import orthowatch  # noqa: E402
 from brute_coverage import covers  # noqa: E402
 from brute_optimal import optimum  # noqa: E402
 from end_constraints import as_fraction_ring, columns  # noqa: E402
-from sweep import FULL, boundary_starts, exact_length  # noqa: E402
+from sweep import FULL, boundary_starts, exact_length, remapped  # noqa: E402
 from wall_tail import best_from_wall_by_tails  # noqa: E402
 
 N_POLYGONS = 3000 if FULL else 2000
@@ -224,12 +224,7 @@ def test_optimal_axis_with_non_integer_coordinates():
     shapes, with ties between heights broken or kept at random."""
     rng = np.random.default_rng(5)
     for i in range(80):
-        P = orthowatch.generate(slabs=2 + i % 12, seed=940000 + i)
-        maps = []
-        for axis in (0, 1):
-            values = np.unique(P[:, axis])
-            maps.append(dict(zip(values, np.cumsum(rng.uniform(0.1, 3.0, len(values))))))
-        Q = np.array([[maps[0][a], maps[1][b]] for a, b in P])
+        Q = remapped(orthowatch.generate(slabs=2 + i % 12, seed=940000 + i), rng)
         for s in wall_points(Q)[::2] + wall_points(Q)[1::4]:
             route = orthowatch.solve(Q, visibility="axis", algorithm="optimal", start=s,
                                      orientation="x")

@@ -34,7 +34,7 @@ from brute_optimal import optimum  # noqa: E402
 from columns import column_polygon, two_sided_polygon  # noqa: E402
 from extreme_visits import best_staircase_by_extremes  # noqa: E402
 from staircase_dp import best_staircase_axis  # noqa: E402
-from sweep import FULL, exact_length  # noqa: E402
+from sweep import FULL, exact_length, remapped  # noqa: E402
 
 N_GENERATED = 3000 if FULL else 2000
 N_COLUMNS = 1000 if FULL else 300
@@ -113,12 +113,7 @@ def test_optimal_axis_float_lengths_are_exact_at_extreme_magnitudes():
 def test_optimal_axis_float_with_non_integer_coordinates():
     rng = np.random.default_rng(7)
     for i in range(60):
-        P = orthowatch.generate(slabs=2 + i % 12, seed=1050000 + i)
-        maps = []
-        for axis in (0, 1):
-            values = np.unique(P[:, axis])
-            maps.append(dict(zip(values, np.cumsum(rng.uniform(0.1, 3.0, len(values))))))
-        Q = np.array([[maps[0][a], maps[1][b]] for a, b in P])
+        Q = remapped(orthowatch.generate(slabs=2 + i % 12, seed=1050000 + i), rng)
         assert cost(solve_axis(Q, orientation="x")) == best_staircase_by_extremes(Q.tolist())[:2]
 
 

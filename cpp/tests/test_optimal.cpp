@@ -33,6 +33,19 @@ bool covers(const std::vector<double>& xy, const orthowatch::route& r) {
   return orthowatch::covers(ring, r.points, visibility::rect);
 }
 
+bool axis_covers(const std::vector<double>& xy, const orthowatch::route& r) {
+  const auto ring = orthowatch::ring::from_xy(xy.data(), xy.size() / 2);
+  return orthowatch::covers(ring, r.points, visibility::axis);
+}
+
+orthowatch::solve_options optimal_axis_in_x() {
+  orthowatch::solve_options o;
+  o.method = orthowatch::algorithm::optimal;
+  o.model = visibility::axis;
+  o.frame = orthowatch::orientation::x;
+  return o;
+}
+
 }  // namespace
 
 TEST_CASE("Z: A = 2 >= B = 1, so one vertical segment from I_first = [0, 1] to I_last = [2, 3]") {
@@ -294,14 +307,7 @@ TEST_CASE("Theorem 3: a start that sees all of P on one side of it") {
 TEST_CASE("Theorem 4: \"axis\" from a start on an end wall") {
   // Z: columns [0, 1] x [0, 1], [1, 2] x [0, 3], [2, 3] x [2, 3].
   const auto z = test::flat({{0, 0}, {2, 0}, {2, 2}, {3, 2}, {3, 3}, {1, 3}, {1, 1}, {0, 1}});
-  orthowatch::solve_options o;
-  o.method = orthowatch::algorithm::optimal;
-  o.model = visibility::axis;
-  o.frame = orthowatch::orientation::x;
-  auto axis_covers = [](const std::vector<double>& xy, const orthowatch::route& r) {
-    const auto ring = orthowatch::ring::from_xy(xy.data(), xy.size() / 2);
-    return orthowatch::covers(ring, r.points, visibility::axis);
-  };
+  orthowatch::solve_options o = optimal_axis_in_x();
   // From (0, 0): the end b = 1 has R = [0, 3]; tail (i) sweeps it at x = 1 from y = 0.
   o.start = point{0, 0};
   const auto corner = orthowatch::solve(z.data(), 8, o);
@@ -334,14 +340,7 @@ TEST_CASE("Theorem 4: \"axis\" from a start on an end wall") {
 }
 
 TEST_CASE("Theorem 7: \"axis\" without a start, and its state limit") {
-  orthowatch::solve_options o;
-  o.method = orthowatch::algorithm::optimal;
-  o.model = visibility::axis;
-  o.frame = orthowatch::orientation::x;
-  auto axis_covers = [](const std::vector<double>& xy, const orthowatch::route& r) {
-    const auto ring = orthowatch::ring::from_xy(xy.data(), xy.size() / 2);
-    return orthowatch::covers(ring, r.points, visibility::axis);
-  };
+  const orthowatch::solve_options o = optimal_axis_in_x();
   // Z: A = 2 >= B = 1. The watch segments of the ends x_1 = x_2 = 1 are the heights 0 and 1 of
   // the column left of x = 1 and 2 and 3 of the one right of x = 2; one vertical segment at
   // x = 1 through [0, 3] meets all four: no bend, length 3.

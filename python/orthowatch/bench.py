@@ -24,7 +24,7 @@ time of ``algorithm="optimal"`` from the lowest vertex of the leftmost wall (a s
 all of P on one side of it: docs/optimal.md, Theorem 3). A second table does the same under
 "axis" from that start (docs/optimal.md, Theorem 4), the paper's route also from it. A third
 does the same under "axis" without a start (Theorem 7, an exact polynomial programme; a size
-beyond its state limit prints that it was refused).
+whose polygons all exceed its step limit prints that they were refused).
 
 ``python -m orthowatch.bench --verify`` prints instead, for n = 10^2 ... 10^5, the time of
 ``orthowatch.verify`` (exact, CGAL) on the paper's route under both models (target: <= 2 s at
@@ -271,7 +271,7 @@ def optimal_axis_table(sizes: List[int], count: int) -> None:
 
 def optimal_axis_float_table(sizes: List[int], count: int) -> None:
     """The paper's route against the optimum under "axis" without a start (docs/optimal.md,
-    Theorem 7: an exact programme, polynomial, refused beyond a state limit), on generated
+    Theorem 7: an exact programme, polynomial, which stops after a step limit), on generated
     polygons. A size whose every polygon is refused prints one line saying so."""
     from . import _core
     from ._errors import InvalidArgumentError

@@ -25,6 +25,9 @@ bend.  Lemma 13 makes the hull and pending-demand bookkeeping of the (c, v, lo, 
 programme in ``tests/staircase_dp.py`` unnecessary; that one stays as a check built on Lemma 2.
 The C++ core (``optimal_axis_float.hpp``) searches the same graph with cuts that do not change the
 answer; this module searches it plainly.
+
+``best_route_from`` is Theorem 8's programme for the fixed variant (a route from a given start):
+the same coverage test, and a search over every route on the grid of Lemma 3, in any shape.
 """
 
 from __future__ import annotations
@@ -34,7 +37,7 @@ from fractions import Fraction
 
 from end_constraints import columns as _columns
 
-__all__ = ["covers_by_extremes", "best_staircase_by_extremes", "extreme_targets"]
+__all__ = ["covers_by_extremes", "best_staircase_by_extremes", "best_route_from", "extreme_targets"]
 
 
 def _in_corridor(cols, s, t, y):
@@ -199,3 +202,91 @@ def _simplify(pts):
                 continue
         out.append(p)
     return out
+
+
+# --------------------------------------------------------------------------------------------
+# Fixed variant: every route from the start, by Lemma 13 and Lemma 3 alone
+# --------------------------------------------------------------------------------------------
+
+_MOVES = ((1, 0), (-1, 0), (0, 1), (0, -1))  # right, left, up, down (indices into the grid)
+
+
+def best_route_from(ring, start):
+    """(bends, length, route) of the best covering route under "axis" that starts at ``start``.
+
+    Theorem 8 of docs/optimal.md: by Lemma 3 some optimum has its vertices on the grid of the
+    polygon's coordinates and the start's; by Lemma 13 a route with x-extent [a, b] covers iff
+    the ends nest and it meets four watch segments. So per pair of grid x-values a <= s.x <= b, a
+    Dijkstra on (bends, length) over (grid point, last move, reached x = a, reached x = b,
+    segments met) searches every route, with no assumption on its shape."""
+    ring = [(Fraction(x), Fraction(y)) for x, y in ring]
+    s = (Fraction(start[0]), Fraction(start[1]))
+    cols = _columns(ring)
+    X = sorted({c[0] for c in cols} | {cols[-1][1], s[0]})
+    Y = sorted({v for c in cols for v in c[2:]} | {s[1]})
+    best = None
+    for ia in range(X.index(s[0]) + 1):
+        for ib in range(X.index(s[0]), len(X)):
+            targets = extreme_targets(cols, X[ia], X[ib])
+            if targets is None:
+                continue
+            found = _best_from_for_ends(cols, X, Y, s, ia, ib, targets, best)
+            if found is not None and (best is None or found[:2] < best[:2]):
+                best = found
+    return best
+
+
+def _best_from_for_ends(cols, X, Y, s, ia, ib, targets, bound):
+    full = (1 << len(targets)) - 1
+
+    def inside(i, v):
+        lo, hi = _section(cols, X[i])
+        return lo <= Y[v] <= hi
+
+    def step_ok(i, v, j, w):
+        if not (ia <= j <= ib and 0 <= w < len(Y) and inside(j, w)):
+            return False
+        return v != w or _in_corridor(cols, min(X[i], X[j]), max(X[i], X[j]), Y[v])
+
+    def met_at(i, v, m):
+        for k, (y, x_lo, x_hi) in enumerate(targets):
+            if Y[v] == y and x_lo <= X[i] <= x_hi:
+                m |= 1 << k
+        return m
+
+    def flags(i, f):
+        return f | (1 if i == ia else 0) | (2 if i == ib else 0)
+
+    heap, done, parents, tick = [], set(), {}, 0
+    i0, v0 = X.index(s[0]), Y.index(s[1])
+    for d in range(4):
+        heapq.heappush(heap, (0, Fraction(0), tick, (i0, v0, d, flags(i0, 0), met_at(i0, v0, 0)),
+                              None))
+        tick += 1
+    while heap:
+        bends, length, _, state, parent = heapq.heappop(heap)
+        if bound is not None and (bends, length) >= bound[:2]:
+            return None
+        if state in done:
+            continue
+        done.add(state)
+        parents[state] = parent
+        i, v, d, f, m = state
+        if f == 3 and m == full:
+            pts = []
+            while state is not None:
+                p = (X[state[0]], Y[state[1]])
+                if not pts or pts[-1] != p:
+                    pts.append(p)
+                state = parents[state]
+            return bends, length, _simplify(pts[::-1])
+        for nd, (di, dv) in enumerate(_MOVES):
+            j, w = i + di, v + dv
+            if not step_ok(i, v, j, w):
+                continue
+            nxt = (j, w, nd, flags(j, f), met_at(j, w, m))
+            if nxt not in done:
+                heapq.heappush(heap, (bends + (nd != d), length + abs(X[j] - X[i]) +
+                                      abs(Y[w] - Y[v]), tick, nxt, state))
+                tick += 1
+    return None

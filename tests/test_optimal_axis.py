@@ -3,8 +3,8 @@
 Lemma 7: from a start s on the leftmost wall some optimal route is a staircase going right.
 Theorem 4: the best one is a chain route with one of two tails, which the C++ core
 (optimal_axis.hpp) reads off Theorem 2's entries in O(n). A start on the rightmost wall is the
-mirror image. Other starts are refused (nothing is proved for them yet); "axis" without a start
-is tests/test_optimal_axis_float.py.
+mirror image. Other starts are Theorem 8's (tests/test_optimal_axis_start.py), and "axis"
+without a start is Theorem 7's (tests/test_optimal_axis_float.py).
 
 - Against the exact brute force (tests/brute_optimal.py, which searches every route from s):
   equal bends and exactly equal length, the route starting at s and covering (brute_coverage,
@@ -31,7 +31,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import orthowatch  # noqa: E402
 from brute_coverage import covers  # noqa: E402
 from brute_optimal import optimum  # noqa: E402
-from end_constraints import as_fraction_ring, columns  # noqa: E402
+from end_constraints import as_fraction_ring  # noqa: E402
 from sweep import FULL, boundary_starts, exact_length, remapped  # noqa: E402
 from wall_tail import best_from_wall_by_tails  # noqa: E402
 
@@ -116,40 +116,20 @@ def test_optimal_axis_in_the_y_frame():
 
 
 def test_optimal_axis_in_any_frame_equals_the_brute_force():
-    """orientation="auto" also tries the y frame, whose walls differ: whatever it returns must
-    be the optimum, and it refuses only starts on no frame's wall."""
-    answered = refused = 0
+    """orientation="auto": every start is answered (Theorem 4 on the walls, Theorem 8
+    elsewhere), with the optimum."""
+    answered = 0
     for i in range(300):
         P = orthowatch.generate(slabs=2 + i % 6, seed=900000 + i)
         for s in boundary_starts(P, i, 4) + wall_points(P)[:2]:
-            try:
-                route = orthowatch.solve(P, visibility="axis", algorithm="optimal", start=s)
-            except orthowatch.InvalidArgumentError as error:
-                assert "Theorem 4" in str(error)
-                assert not on_a_wall(P, s)
-                assert not on_a_wall(P[:, ::-1], (s[1], s[0])) or not _y_monotone(P)
-                refused += 1
-                continue
+            route = orthowatch.solve(P, visibility="axis", algorithm="optimal", start=s)
             assert cost(route) == optimum(P.tolist(), "axis", start=s)[:2], (P.tolist(), s)
             answered += 1
-    assert answered >= 600 and refused >= 300, (answered, refused)
+    assert answered == 300 * 6, answered
 
 
-def _y_monotone(P):
-    try:
-        columns(as_fraction_ring(P[:, ::-1].tolist()))
-    except ValueError:
-        return False
-    return True
-
-
-def test_optimal_axis_refuses_what_is_not_proved():
+def test_optimal_axis_refuses_a_start_off_the_boundary():
     Z = [(0, 0), (2, 0), (2, 2), (3, 2), (3, 3), (1, 3), (1, 1), (0, 1)]
-    with pytest.raises(orthowatch.InvalidArgumentError,
-                       match=r"start \(1, 1.5\) lies on neither of \{0\} x \[0, 1\], "
-                             r"\{3\} x \[2, 3\] \(x frame\)"):
-        orthowatch.solve(Z, visibility="axis", algorithm="optimal", start=(1, 1.5),
-                         orientation="x")
     with pytest.raises(orthowatch.InvalidStartError):
         orthowatch.solve(Z, visibility="axis", algorithm="optimal", start=(0.5, 0.5))
 
@@ -158,7 +138,7 @@ def test_optimal_axis_is_never_worse_than_the_paper_or_the_heuristic():
     better = total = 0
     for i in range(150):
         P = orthowatch.generate(slabs=2 + i % 8, seed=910000 + i)
-        for s in wall_points(P)[::2]:
+        for s in wall_points(P)[::2] + boundary_starts(P, i, 2):  # Theorems 4 and 8
             best = cost(orthowatch.solve(P, visibility="axis", algorithm="optimal", start=s,
                                          orientation="x"))
             for algorithm in ("paper", "heuristic"):
@@ -197,9 +177,9 @@ def test_cli_runs_optimal_axis_from_a_wall(tmp_path):
     out = subprocess.run(base + ["--start", "0", "0"], capture_output=True, text=True, check=True)
     result = json.loads(out.stdout)
     assert result["algorithm"] == "optimal" and result["route"] == [[0, 0], [1, 0], [1, 3]]
-    bad = subprocess.run(base + ["--start", "1", "1.5"], capture_output=True, text=True)
-    assert bad.returncode == 2
-    assert len(bad.stderr.strip().splitlines()) == 1 and "Theorem 4" in bad.stderr
+    bad = subprocess.run(base + ["--start", "0.5", "0.5"], capture_output=True, text=True)
+    assert bad.returncode == 2  # inside P, not on its boundary
+    assert len(bad.stderr.strip().splitlines()) == 1 and "boundary" in bad.stderr
 
 
 def test_optimal_axis_lengths_are_exact_at_extreme_magnitudes():

@@ -4,7 +4,9 @@ tests/columns.py (wider height ranges than ``orthowatch.generate``; 1-14 columns
 - "rect" without a start (Theorem 1, Corollary 1, Theorem 2);
 - "rect" from boundary starts that see all of P on one side (Theorem 3), and refusals only of
   starts outside both boxes;
-- "axis" from the corners and the midpoints of both end walls (Lemma 7, Theorem 4).
+- "axis" from the corners and the midpoints of both end walls (Lemma 7, Theorem 4);
+- "axis" without a start (Theorem 7), and from two boundary starts (Theorem 8, or Theorem 4 when
+  a start lies on an end wall).
 
 Equal bends, exactly equal length, the route starts at s, and it covers by brute_coverage (and by
 the CGAL verifier, conftest.py). CI: 300 polygons; the full sweep: 3,000.
@@ -55,7 +57,8 @@ def assert_optimal(P, visibility, start=None):
 
 @pytest.mark.parametrize("block", range(0, N_POLYGONS, 150))
 def test_optimal_equals_the_brute_force_on_column_polygons(block):
-    seen = {"rect": 0, "rect from a start": 0, "refused": 0, "axis from a wall": 0}
+    seen = {"rect": 0, "rect from a start": 0, "refused": 0, "axis from a wall": 0, "axis": 0,
+            "axis from a start": 0}
     bends = set()
     for i in range(block, min(block + 150, N_POLYGONS)):
         P = np.array(column_polygon(470000 + i), dtype=np.int64)
@@ -72,5 +75,10 @@ def test_optimal_equals_the_brute_force_on_column_polygons(block):
         for s in end_wall_points(P):
             bends.add(assert_optimal(P, "axis", s).bends)
             seen["axis from a wall"] += 1
+        bends.add(assert_optimal(P, "axis").bends)
+        seen["axis"] += 1
+        for s in boundary_starts(P, i, 2):
+            assert_optimal(P, "axis", s)
+            seen["axis from a start"] += 1
     assert min(seen.values()) >= 50, seen
     assert len(bends) >= 5, bends

@@ -1,7 +1,8 @@
 // algorithm::optimal (orthowatch/optimal.hpp): the examples, worked out by hand with
 // docs/optimal.md, Corollary 1; random chains against the plain programme over every height,
-// without a start and from the end walls (Theorem 3); "axis" from the end walls (Theorem 4) and
-// without a start (Theorem 7); coverage checked with covers.hpp; the unsupported cases.
+// without a start and from the end walls (Theorem 3); "axis" from the end walls (Theorem 4),
+// without a start (Theorem 7) and from other starts (Theorem 8); coverage checked with
+// covers.hpp; the unsupported cases.
 //
 // The chain programme asserts Theorem 2's claims (ii) and (iii) as it goes: keep them on here.
 #undef NDEBUG
@@ -334,9 +335,27 @@ TEST_CASE("Theorem 4: \"axis\" from a start on an end wall") {
   const auto sweep_first = orthowatch::solve(t.data(), 10, o);
   CHECK(sweep_first.points == std::vector<point>{{-3, 4}, {-3, 7}, {3, 7}});
   CHECK(axis_covers(t, sweep_first));
-  // A start on the boundary but on neither wall is refused.
+}
+
+TEST_CASE("Theorem 8: \"axis\" from a start on neither end wall, and its state limit") {
+  // Z from (1, 1.5), on the edge x = 1: the route must reach heights 0 and 3 (the far heights of
+  // the two end columns); one vertical U-turn at x = 1 does, with 1 bend and length 1.5 + 3.
+  const auto z = test::flat({{0, 0}, {2, 0}, {2, 2}, {3, 2}, {3, 3}, {1, 3}, {1, 1}, {0, 1}});
+  orthowatch::solve_options o = optimal_axis_in_x();
   o.start = point{1, 1.5};
-  CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, o), orthowatch::invalid_argument_error);
+  const auto u_turn = orthowatch::solve(z.data(), 8, o);
+  CHECK(u_turn.points.front() == point{1, 1.5});
+  CHECK(u_turn.bends() == 1);
+  CHECK(u_turn.length() == 4.5);
+  CHECK(axis_covers(z, u_turn));
+  const auto ring = orthowatch::ring::from_xy(z.data(), 8);
+  const orthowatch::slabs s = orthowatch::decompose_x_monotone(ring);
+  CHECK(orthowatch::optimal_route_axis_from_anywhere(s, {1, 1.5}, 1000).points == u_turn.points);
+  CHECK_THROWS_AS(orthowatch::optimal_route_axis_from_anywhere(s, {1, 1.5}, 5),
+                  orthowatch::invalid_argument_error);
+  // A start inside P, off its boundary, is refused.
+  o.start = point{0.5, 0.5};
+  CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, o), orthowatch::invalid_start_error);
 }
 
 TEST_CASE("Theorem 7: \"axis\" without a start, and its state limit") {

@@ -182,8 +182,8 @@ def solve(
     sees all of P on one side of it (x <= A with y in the leftmost column's interval, or x >= B
     with y in the rightmost column's: docs/optimal.md, Theorem 3), and under ``"axis"`` from a
     ``start`` on the leftmost or the rightmost wall (Theorem 4); under ``"axis"`` without
-    ``start`` by an exact polynomial programme (Theorem 7), which stops after 2^25 steps;
-    other cases raise InvalidArgumentError);
+    ``start`` and from any other ``start`` by exact polynomial programmes (Theorems 7 and 8),
+    which stop after 2^25 and 2^22 steps; other cases raise InvalidArgumentError);
     ``start`` (fixed variant) is a point on the boundary of P where the route must begin.
     ``orientation``: ``"x"`` solves the polygon as given (x-monotone, else a path polygon of its
     vertical decomposition); ``"y"`` with x and y swapped (y-monotone, else a path polygon of its

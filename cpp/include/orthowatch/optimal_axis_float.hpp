@@ -161,28 +161,19 @@ inline bool exact_double(const exact_sum& length, double& out) { return length.e
       "start point on an end wall");
 }
 
-// The states of one boundary that a search has reached, in an open-addressing table keyed by
-// the state's index at that boundary: most of a boundary's states are never reached, so the
-// cost is in the states reached, not in the boundary's size.
-template <class Length>
-class boundary_states {
+// The states a search has reached, in an open-addressing table keyed by the state's index: most
+// states of a search are never reached, so the cost is in the states reached. Node has a
+// `key` (the index + 1; 0 marks an empty slot) and is default-constructible.
+template <class Node>
+class state_table {
  public:
-  struct node {
-    std::uint64_t key = 0;  // the state's index + 1; 0 marks an empty slot
-    int bends = std::numeric_limits<int>::max();
-    Length length{};
-    std::uint8_t parent = 0;
-    bool settled = false;
-    std::uint64_t index() const { return key - 1; }
-  };
+  state_table() : slots_(16), shift_(60) {}
 
-  boundary_states() : slots_(16), shift_(60) {}
-
-  // The node of the state `index`, inserted (with no cost yet) if it is new.
-  node& at(std::uint64_t index) {
+  // The node of the state `index`, inserted (default-constructed) if it is new.
+  Node& at(std::uint64_t index) {
     if (2 * (occupied_.size() + 1) > slots_.size()) grow();
     const std::size_t i = find(index);
-    node& n = slots_[i];
+    Node& n = slots_[i];
     if (n.key == 0) {
       n.key = index + 1;
       occupied_.push_back(i);
@@ -194,9 +185,9 @@ class boundary_states {
   void for_each(F&& f) const {
     for (const std::size_t i : occupied_) f(slots_[i]);
   }
-  // Empties the table, keeping its memory (the programme reuses two tables per pair of ends).
+  // Empties the table, keeping its memory.
   void clear() {
-    for (const std::size_t i : occupied_) slots_[i] = node{};
+    for (const std::size_t i : occupied_) slots_[i] = Node{};
     occupied_.clear();
   }
 
@@ -208,20 +199,34 @@ class boundary_states {
     return i;
   }
   void grow() {
-    std::vector<node> old(slots_.size() * 2);
+    std::vector<Node> old(slots_.size() * 2);
     old.swap(slots_);
     --shift_;
     for (std::size_t& i : occupied_) {
-      node& n = old[i];
-      i = find(n.index());
+      Node& n = old[i];
+      i = find(n.key - 1);
       slots_[i] = std::move(n);
     }
   }
 
-  std::vector<node> slots_;
+  std::vector<Node> slots_;
   unsigned shift_;                     // 64 - log2(slots_.size())
   std::vector<std::size_t> occupied_;  // the slots in use, in insertion order
 };
+
+// A reached state of the staircase search of one boundary.
+template <class Length>
+struct boundary_node {
+  std::uint64_t key = 0;  // the state's index + 1; 0 marks an empty slot
+  int bends = std::numeric_limits<int>::max();
+  Length length{};
+  std::uint8_t parent = 0;
+  bool settled = false;
+  std::uint64_t index() const { return key - 1; }
+};
+
+template <class Length>
+using boundary_states = state_table<boundary_node<Length>>;
 
 // The best covering staircase with x-extent [x_a, x_b] and at most max_bends bends that is
 // shorter than `length_bound` (if given): Dijkstra on (bends, length), one boundary at a time.

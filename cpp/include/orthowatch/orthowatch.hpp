@@ -20,6 +20,7 @@
 #include "optimal.hpp"
 #include "optimal_axis.hpp"
 #include "optimal_axis_float.hpp"
+#include "optimal_axis_start.hpp"
 #include "paper.hpp"
 #include "path.hpp"
 #include "polygon.hpp"
@@ -37,9 +38,10 @@ inline constexpr const char* version = "0.1.0";
 // paper: the seed paper's method (docs/paper-algorithm.md). heuristic: the paper's route,
 // simplified while an exact coverage test allows (heuristic.hpp, docs/heuristic.md); best effort,
 // not optimal. optimal: fewest bends, then least length, over all routes (optimal.hpp,
-// optimal_axis.hpp, optimal_axis_float.hpp, docs/optimal.md); so far proved and implemented
-// without a start point (for "axis" by a polynomial programme, with a size limit), for "rect"
-// from a start that sees all of P on one side of it, and for "axis" from a start on an end wall.
+// optimal_axis.hpp, optimal_axis_float.hpp, optimal_axis_start.hpp, docs/optimal.md); so far
+// proved and implemented without a start point and, under "axis", from every start (by
+// polynomial programmes with a step limit, except Theorem 4's O(n) wall starts), and under
+// "rect" from a start that sees all of P on one side of it.
 enum class algorithm { paper, heuristic, optimal };
 
 inline const char* algorithm_name(algorithm a) {
@@ -236,19 +238,8 @@ inline std::string start_boxes(const slabs& s, bool swap) {
          (swap ? " (y frame)" : " (x frame)");
 }
 
-// Theorem 4's starts under "axis": the two end walls of a frame's slabs, as text in the
-// caller's coordinates.
-inline std::string start_walls(const slabs& s, bool swap) {
-  auto wall = [swap](double x, double y0, double y1) {
-    const std::string xs = "{" + format_number(x) + "}", ys = interval_text(y0, y1);
-    return swap ? ys + " x " + xs : xs + " x " + ys;
-  };
-  return wall(s.x.front(), s.lo.front(), s.hi.front()) + ", " +
-         wall(s.x.back(), s.lo.back(), s.hi.back()) + (swap ? " (y frame)" : " (x frame)");
-}
-
-// The optimum in one frame, or, for a start that the theorems do not cover, what they cover
-// in that frame (Theorem 3's boxes, Theorem 4's walls).
+// The optimum in one frame, or, for a start that the theorems do not cover ("rect" only), what
+// they cover in that frame (Theorem 3's boxes).
 struct framed_optimum {
   std::optional<route> path;
   std::string covered;
@@ -261,10 +252,10 @@ inline framed_optimum optimal_in_x_frame(const ring& r, const std::optional<poin
   if (!start)
     return {model == visibility::rect ? optimal_route_rect(s) : optimal_route_axis(s), {}};
   check_start(r, *start);
-  std::optional<route> found = model == visibility::rect ? optimal_route_rect_from(s, *start)
-                                                         : optimal_route_axis_from(s, *start);
+  if (model == visibility::axis) return {optimal_route_axis_from_anywhere(s, *start), {}};
+  std::optional<route> found = optimal_route_rect_from(s, *start);
   if (found) return {std::move(found), {}};
-  return {std::nullopt, model == visibility::rect ? start_boxes(s, swap) : start_walls(s, swap)};
+  return {std::nullopt, start_boxes(s, swap)};
 }
 
 inline framed_optimum optimal_in_y_frame(const double* xy, std::size_t n,
@@ -283,27 +274,20 @@ inline framed_optimum optimal_in_y_frame(const double* xy, std::size_t n,
   });
 }
 
-// Why a start point is refused: under "rect" Theorem 3 (docs/optimal.md) covers only starts in
-// U_L or U_R, the starts that see all of P on one side of them; under "axis" Theorem 4 covers
-// only starts on an end wall.
-inline invalid_argument_error start_not_proved(point start, visibility model,
-                                               const std::string& covered) {
-  if (model == visibility::axis)
-    return invalid_argument_error(
-        "algorithm 'optimal' under visibility 'axis' with a start point is proved and implemented "
-        "only for starts on an end wall (docs/optimal.md, Theorem 4); start " +
-        format_point(start) + " lies on neither of " + covered +
-        "; use algorithm 'heuristic' or 'paper'");
+// Why a start point is refused under "rect": Theorem 3 (docs/optimal.md) covers only starts in
+// U_L or U_R, the starts that see all of P on one side of them. (Under "axis" every boundary
+// start is answered: Theorems 4 and 8.)
+inline invalid_argument_error start_not_proved(point start, const std::string& covered) {
   return invalid_argument_error(
       "algorithm 'optimal' with a start point is proved and implemented only for starts that see "
       "all of P on one side of them (docs/optimal.md, Theorem 3); start " + format_point(start) +
       " lies in none of " + covered + "; use algorithm 'heuristic' or 'paper'");
 }
 
-// Theorems 1, 3, 4 and 6 are about every route in P, so one monotone frame is enough: x when the
-// polygon is x-monotone, else y when it is y-monotone. With a start point, a polygon monotone in
-// both is tried in the y frame too when the x frame's theorem does not cover the start. Path
-// polygons are not covered by the theory yet.
+// Theorems 1, 3, 4, 6 and 8 are about every route in P, so one monotone frame is enough: x when
+// the polygon is x-monotone, else y when it is y-monotone. Under "rect" with a start point, a
+// polygon monotone in both is tried in the y frame too when the x frame's theorem does not cover
+// the start. Path polygons are not covered by the theory yet.
 inline solution optimal_solution(const double* xy, std::size_t n, const solve_options& options) {
   const std::optional<point>& start = options.start;
   std::string refused_in_x;
@@ -313,7 +297,7 @@ inline solution optimal_solution(const double* xy, std::size_t n, const solve_op
       framed_optimum in_x = optimal_in_x_frame(r, start, options.model);
       if (in_x.path) return {std::move(*in_x.path), orientation::x};
       if (options.frame == orientation::x || !is_y_monotone(r))
-        throw start_not_proved(*start, options.model, in_x.covered);
+        throw start_not_proved(*start, in_x.covered);
       refused_in_x = in_x.covered + "; ";
     } catch (const not_monotone_error& e) {
       if (options.frame == orientation::x) throw;
@@ -324,7 +308,7 @@ inline solution optimal_solution(const double* xy, std::size_t n, const solve_op
     }
   }
   framed_optimum in_y = optimal_in_y_frame(xy, n, start, options.model);
-  if (!in_y.path) throw start_not_proved(*start, options.model, refused_in_x + in_y.covered);
+  if (!in_y.path) throw start_not_proved(*start, refused_in_x + in_y.covered);
   return {std::move(*in_y.path), orientation::y};
 }
 

@@ -17,10 +17,10 @@
 // sum_{c=a..b} 48 h_c, h_c the polygon heights in P's section at x_c; 5 bytes per settled state
 // for the trace. That is polynomial, not the near-linear bound the other cases meet
 // (docs/optimal.md says what is open), so the search gives up with invalid_argument_error after
-// `axis_staircase_state_limit` steps. Two cuts keep S small without changing the answer: a
-// state is dropped when its bends plus the fewest bends still needed to reach x_b exceed the
-// optimum's (known in advance), or when its length plus x_b - x_c is not below the best route
-// found for other ends.
+// `axis_staircase_state_limit` steps. Cuts keep S small without changing the answer: a state is
+// dropped when its bends plus the fewest bends still needed to reach x_b exceed the optimum's
+// (known in advance), or when its length plus x_b - x_c is not below the best route found for
+// other ends; a pair of ends is skipped when its span plus its watch heights' range is not.
 #pragma once
 
 #include <algorithm>
@@ -478,6 +478,20 @@ inline bool span_at_least(const slabs& s, std::size_t a, std::size_t b, const ex
   return compare(span, length) >= 0;
 }
 
+// Is x_b - x_a plus the height range of the ends' watch segments at least `length`? A covering
+// route with these ends passes every watch height (Lemma 13), so it is at least that long.
+inline bool watch_bound_at_least(const slabs& s, std::size_t a, std::size_t b,
+                                 const exact_sum& length) {
+  const std::size_t k = s.size();
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  if (a > 0) lo = s.lo[a - 1], hi = s.hi[a - 1];
+  if (b < k) lo = std::min(lo, s.lo[b]), hi = std::max(hi, s.hi[b]);
+  exact_sum bound;
+  bound.add_distance(s.x[a], s.x[b]);
+  if (lo <= hi) bound.add_distance(lo, hi);
+  return compare(bound, length) >= 0;
+}
+
 }  // namespace detail
 
 // An optimal route (fewest bends, then least length) under "axis", float variant, for a
@@ -502,6 +516,9 @@ inline route optimal_route_axis(const slabs& s,
     if (best && detail::span_at_least(s, a, std::max(a, B), best_length)) break;
     for (std::size_t b = std::max(a, B); b <= k; ++b) {
       if (best && detail::span_at_least(s, a, b, best_length)) break;
+      if (budget == 0) detail::throw_over_state_limit(state_limit);
+      --budget;  // every pair of ends looked at is a step
+      if (best && detail::watch_bound_at_least(s, a, b, best_length)) continue;
       std::optional<route> found =
           detail::best_staircase_for_ends(s, g, reach, a, b, fewest, length_bound, budget,
                                           state_limit);

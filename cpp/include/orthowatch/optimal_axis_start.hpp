@@ -291,6 +291,9 @@ inline std::optional<route> best_from_for_ends(const slabs& s, const start_grid&
                                                std::size_t ia, std::size_t ib, point start,
                                                const std::optional<route>& best,
                                                std::size_t& budget, std::size_t limit) {
+  const std::size_t setup = ib - ia + 1;  // the watch segments' scans read up to this many slabs
+  if (setup > budget) throw_over_start_limit(limit);
+  budget -= setup;
   const std::vector<grid_watch> watch = grid_watch_segments(s, g, ia, ib);
   const std::size_t i0 = g.x_index(start.x), v0 = g.index(start.y);
   std::optional<std::pair<int, double>> fast_bound;

@@ -22,12 +22,14 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "optimal.hpp"
+#include "optimal_axis.hpp"
 #include "optimal_axis_float.hpp"
 #include "route.hpp"
 #include "slabs.hpp"

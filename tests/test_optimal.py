@@ -133,13 +133,6 @@ def test_optimal_handles_all_distinct_heights():
     assert (route.bends, exact_length(route.points)) == (bends, length)
 
 
-def test_optimal_refuses_what_is_not_proved():
-    Z = [(0, 0), (2, 0), (2, 2), (3, 2), (3, 3), (1, 3), (1, 1), (0, 1)]
-    with pytest.raises(orthowatch.InvalidArgumentError, match="docs/optimal.md"):
-        # on the boundary, in neither box of Theorem 3
-        orthowatch.solve(Z, algorithm="optimal", start=(1, 1.5))
-
-
 def test_optimal_refuses_non_monotone_polygons():
     spiral = orthowatch.generate(40, kind="spiral", seed=2)
     with pytest.raises(orthowatch.NotMonotoneError, match="nor is it y-monotone"):
@@ -156,10 +149,10 @@ def test_cli_runs_the_optimal_algorithm(tmp_path):
     assert result["algorithm"] == "optimal"
     assert result["bends"] == 0 and result["length"] == 1.0
     bad = subprocess.run([sys.executable, "-m", "orthowatch", "solve", str(path), "--algorithm",
-                          "optimal", "--start", "1.5", "0"],  # in neither box of Theorem 3
+                          "optimal", "--start", "1.5", "0.5"],  # inside P, off its boundary
                          capture_output=True, text=True)
     assert bad.returncode == 2
-    assert len(bad.stderr.strip().splitlines()) == 1 and "optimal" in bad.stderr
+    assert len(bad.stderr.strip().splitlines()) == 1 and "boundary" in bad.stderr
 
 
 def test_optimal_lengths_are_exact_at_extreme_magnitudes():

@@ -2,8 +2,8 @@
 tests/columns.py (wider height ranges than ``orthowatch.generate``; 1-14 columns).
 
 - "rect" without a start (Theorem 1, Corollary 1, Theorem 2);
-- "rect" from boundary starts that see all of P on one side (Theorem 3), and refusals only of
-  starts outside both boxes;
+- "rect" from boundary starts that see all of P on one side (Theorem 3), and from the others
+  (Theorem 9);
 - "axis" from the corners and the midpoints of both end walls (Lemma 7, Theorem 4);
 - "axis" without a start (Theorem 7), and from two boundary starts (Theorem 8, or Theorem 4 when
   a start lies on an end wall).
@@ -57,7 +57,7 @@ def assert_optimal(P, visibility, start=None):
 
 @pytest.mark.parametrize("block", range(0, N_POLYGONS, 150))
 def test_optimal_equals_the_brute_force_on_column_polygons(block):
-    seen = {"rect": 0, "rect from a start": 0, "refused": 0, "axis from a wall": 0, "axis": 0,
+    seen = {"rect": 0, "rect from a start": 0, "rect from neither box": 0, "axis from a wall": 0, "axis": 0,
             "axis from a start": 0}
     bends = set()
     for i in range(block, min(block + 150, N_POLYGONS)):
@@ -65,13 +65,8 @@ def test_optimal_equals_the_brute_force_on_column_polygons(block):
         bends.add(assert_optimal(P, "rect").bends)
         seen["rect"] += 1
         for s in boundary_starts(P, i, 4) + end_wall_points(P)[::2]:
-            if box_of(P, s) is None:
-                with pytest.raises(orthowatch.InvalidArgumentError, match="Theorem 3"):
-                    orthowatch.solve(P, algorithm="optimal", start=s, orientation="x")
-                seen["refused"] += 1
-                continue
             assert_optimal(P, "rect", s)
-            seen["rect from a start"] += 1
+            seen["rect from a start" if box_of(P, s) is not None else "rect from neither box"] += 1
         for s in end_wall_points(P):
             bends.add(assert_optimal(P, "axis", s).bends)
             seen["axis from a wall"] += 1

@@ -2,8 +2,9 @@
 
 Theorem 3: a start s in U_L = [x_min, A] x I_first sees all of P left of it, and an optimal route
 from s is a staircase to the right into {B} x I_last (or one vertical segment from s into I_last
-when s.x >= B); a start in U_R = [B, x_max] x I_last is the mirror image. Other starts are
-refused (nothing is proved for them yet).
+when s.x >= B); a start in U_R = [B, x_max] x I_last is the mirror image. Other starts take the
+exact search of Theorem 9 (tests/test_optimal_rect_start.py); here they appear only where a
+frame's boxes decide which theorem answers.
 
 - Against the exact brute force (tests/brute_optimal.py, which searches every route from s):
   equal bends and exactly equal length at every boundary start in U_L or U_R of 2,000 generated
@@ -96,37 +97,24 @@ def test_optimal_from_a_start_equals_the_brute_force(block):
     assert min(seen.values()) >= 50, seen
 
 
-def test_optimal_refuses_starts_that_see_neither_side():
-    refused = 0
-    for i in range(300):
-        P = orthowatch.generate(slabs=2 + i % 7, seed=840000 + i)
-        for s in starts_of(P, i):
-            if box_of(P, s) is not None:
-                continue
-            with pytest.raises(orthowatch.InvalidArgumentError, match="Theorem 3"):
-                orthowatch.solve(P, algorithm="optimal", start=s, orientation="x")
-            refused += 1
-    assert refused >= 300, refused
-
-
 def test_optimal_from_a_start_in_any_frame_equals_the_brute_force():
-    """orientation="auto" also tries the y frame, whose boxes differ: whatever it returns must be
-    the optimum, and it refuses only starts that no frame's theorem covers."""
-    answered = refused = 0
+    """orientation="auto" also tries the y frame, whose boxes differ, before Theorem 9's search:
+    whatever it returns must be the optimum from the start."""
+    seen = {"x boxes": 0, "y boxes": 0, "neither": 0}
     for i in range(400):
         P = orthowatch.generate(slabs=2 + i % 6, seed=850000 + i)
         for s in boundary_starts(P, i, 4):
-            try:
-                route = orthowatch.solve(P, algorithm="optimal", start=s)
-            except orthowatch.InvalidArgumentError:
-                assert box_of(P, s) is None
-                assert not_y_monotone(P) or box_of(P[:, ::-1], s[::-1]) is None
-                refused += 1
-                continue
+            route = orthowatch.solve(P, algorithm="optimal", start=s)
             assert tuple(route.points[0]) == s
             assert same_cost(route, optimum(P.tolist(), "rect", start=s)), (P.tolist(), s)
-            answered += 1
-    assert answered >= 300 and refused >= 100, (answered, refused)
+            if box_of(P, s) is not None:
+                seen["x boxes"] += 1
+            elif not not_y_monotone(P) and box_of(P[:, ::-1], s[::-1]) is not None:
+                seen["y boxes"] += 1
+                assert route.orientation == "y"
+            else:
+                seen["neither"] += 1
+    assert seen["x boxes"] >= 300 and min(seen.values()) >= 20, seen
 
 
 def not_y_monotone(P) -> bool:
@@ -164,9 +152,7 @@ def test_optimal_from_a_start_in_the_y_frame_equals_the_reference():
             walls = [(x, y) for y, x in wall_starts(swapped)]
             for s in boundary_starts(P, n, 4) + boundary_starts(P, n + 1, 4) + walls:
                 if box_of(swapped, s[::-1]) is None:
-                    with pytest.raises(orthowatch.InvalidArgumentError, match="Theorem 3"):
-                        orthowatch.solve(P, algorithm="optimal", start=s)
-                    continue
+                    continue  # Theorem 9: tests/test_optimal_rect_start.py
                 route = orthowatch.solve(P, algorithm="optimal", start=s)
                 assert route.orientation == "y" and tuple(route.points[0]) == s
                 expected = fixed_through_boxes(as_fraction_ring(swapped.tolist()), s[::-1])
@@ -201,9 +187,9 @@ def test_cli_runs_the_optimal_algorithm_from_a_start(tmp_path):
     result = json.loads(out.stdout)
     assert result["bends"] == 1 and result["length"] == 3.0
     assert result["route"][0] == [0, 0]
-    bad = subprocess.run(cmd + ["1", "1.5"], capture_output=True, text=True)
+    bad = subprocess.run(cmd + ["0.5", "0.5"], capture_output=True, text=True)  # inside P
     assert bad.returncode == 2
-    assert len(bad.stderr.strip().splitlines()) == 1 and "Theorem 3" in bad.stderr
+    assert len(bad.stderr.strip().splitlines()) == 1 and "boundary" in bad.stderr
 
 
 def test_the_boxes_of_the_z_polygon():
@@ -213,21 +199,20 @@ def test_the_boxes_of_the_z_polygon():
         "left", "left", "right", None]
     route = orthowatch.solve(Z, algorithm="optimal", start=(0, 0), orientation="x")
     assert route.points.tolist() == [[0, 0], [1, 0], [1, 2]]
-    with pytest.raises(orthowatch.InvalidArgumentError,
-                       match=r"\(1, 1.5\) lies in none of U_L = \[0, 2\] x \[0, 1\], "
-                             r"U_R = \[1, 3\] x \[2, 3\] \(x frame\)"):
-        orthowatch.solve(Z, algorithm="optimal", start=(1, 1.5), orientation="x")
+    # (1, 1.5) is in neither box: Theorem 9's search finds the vertical U-turn through [1, 2]
+    # at x = 1, which meets both end columns' rectangles [1, 2] x [0, 1] and [1, 3] x [2, 3].
+    route = orthowatch.solve(Z, algorithm="optimal", start=(1, 1.5), orientation="x")
+    assert cost(route) == (1, Fraction(3, 2)) and route.points[0].tolist() == [1, 1.5]
 
 
-def test_a_refusal_in_the_y_frame_names_its_boxes_in_the_callers_coordinates():
+def test_a_start_outside_the_y_frames_boxes_is_searched_in_the_y_frame():
     """A comb with a spine [0, 2] x [0, 10] and two teeth to the right: in its y frame the rows
     below y = 5 nest upwards and those above y = 6 downwards, so U_L = [0, 2] x [0, 5] and
-    U_R = [0, 2] x [6, 10] in the caller's coordinates. A start on a tooth is in neither."""
+    U_R = [0, 2] x [6, 10] in the caller's coordinates. A start on a tooth is in neither, and
+    the comb is not x-monotone: Theorem 9 searches the y frame."""
     comb = [(0, 0), (2, 0), (2, 3), (19, 3), (19, 5), (2, 5), (2, 6), (21, 6), (21, 9), (2, 9),
             (2, 10), (0, 10)]
-    with pytest.raises(orthowatch.InvalidArgumentError,
-                       match=r"\(10.5, 3\) lies in none of U_L = \[0, 2\] x \[0, 5\], "
-                             r"U_R = \[0, 2\] x \[6, 10\] \(y frame\)"):
-        orthowatch.solve(comb, algorithm="optimal", start=(10.5, 3))
-    route = orthowatch.solve(comb, algorithm="optimal", start=(0, 1))
-    assert route.orientation == "y" and route.points[0].tolist() == [0, 1]
+    for s in [(10.5, 3), (0, 1)]:
+        route = orthowatch.solve(comb, algorithm="optimal", start=s)
+        assert route.orientation == "y" and route.points[0].tolist() == list(s)
+        assert same_cost(route, optimum(comb, "rect", start=s)), (s, route.points.tolist())

@@ -1,8 +1,8 @@
 // algorithm::optimal (orthowatch/optimal.hpp): the examples, worked out by hand with
 // docs/optimal.md, Corollary 1; random chains against the plain programme over every height,
 // without a start and from the end walls (Theorem 3); "axis" from the end walls (Theorem 4),
-// without a start (Theorem 7) and from other starts (Theorem 8); coverage checked with
-// covers.hpp; the unsupported cases.
+// without a start (Theorem 7) and from other starts (Theorem 8); "rect" from starts in neither of
+// Theorem 3's boxes (Theorem 9); coverage checked with covers.hpp; the refused inputs.
 //
 // The chain programme asserts Theorem 2's claims (ii) and (iii) as it goes: keep them on here.
 #undef NDEBUG
@@ -386,13 +386,72 @@ TEST_CASE("Theorem 7: \"axis\" without a start, and its state limit") {
   CHECK_THROWS_AS(orthowatch::optimal_route_axis(s, 5), orthowatch::invalid_argument_error);
 }
 
-TEST_CASE("unsupported cases raise invalid_argument_error, other polygons not_monotone_error") {
+TEST_CASE("Theorem 9: \"rect\" from a start in neither box, and its state limit") {
+  // Z from (1, 1.5), on the edge x = 1, in neither U_L = [0, 2] x [0, 1] nor U_R = [1, 3] x [2, 3].
+  // The route must meet [1, 2] x [0, 1] (the left column's rectangle) and [1, 3] x [2, 3] (the
+  // right one's); a straight segment from the start meets at most one, and the vertical U-turn
+  // at x = 1 through [1, 2] meets both: 1 bend, length 0.5 + 1.
   const auto z = test::flat({{0, 0}, {2, 0}, {2, 2}, {3, 2}, {3, 3}, {1, 3}, {1, 1}, {0, 1}});
   orthowatch::solve_options o;
   o.method = orthowatch::algorithm::optimal;
-  // (1, 1.5) is on the boundary but in neither U_L = [0, 2] x [0, 1] nor U_R = [1, 3] x [2, 3].
+  o.frame = orthowatch::orientation::x;
   o.start = point{1, 1.5};
-  CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, o), orthowatch::invalid_argument_error);
+  const auto u_turn = orthowatch::solve(z.data(), 8, o);
+  CHECK(u_turn.points.front() == point{1, 1.5});
+  CHECK(u_turn.bends() == 1);
+  CHECK(u_turn.length() == 1.5);
+  CHECK(covers(z, u_turn));
+  const orthowatch::slabs s = orthowatch::decompose_x_monotone(orthowatch::ring::from_xy(z.data(), 8));
+  CHECK(orthowatch::optimal_route_rect_from_anywhere(s, {1, 1.5}, 1000).points == u_turn.points);
+  CHECK_THROWS_AS(orthowatch::optimal_route_rect_from_anywhere(s, {1, 1.5}, 5),
+                  orthowatch::invalid_argument_error);
+  // docs/optimal.md's counterexample to the universal ends: from (4, 0.5) right along y = 0.5 to
+  // x = 5, then up to 3, watching the leftmost column through [4, 5] x [1, 2]: 1 bend, 3.5.
+  const auto ends = test::flat({{3, 1}, {4, 1}, {4, 0}, {5, 0}, {5, 1}, {6, 1}, {6, 3}, {7, 3},
+                                {7, 4}, {5, 4}, {5, 2}, {3, 2}});
+  o.start = point{4, 0.5};
+  const auto across = orthowatch::solve(ends.data(), 12, o);
+  CHECK(across.points == std::vector<point>{{4, 0.5}, {5, 0.5}, {5, 3}});
+  CHECK(covers(ends, across));
+  // ... and to the universal boxes: from (2, 1) up to 3 and right to 7, watching the rightmost
+  // column [11, 12] x [1, 2] through [2, 12] x [1, 2] from the start: 1 bend, 7.
+  const auto boxes = test::flat({{-2, 3}, {0, 3}, {0, 2}, {2, 2}, {2, 1}, {3, 1}, {3, 0}, {10, 0},
+                                 {10, 1}, {12, 1}, {12, 2}, {11, 2}, {11, 4}, {7, 4}, {7, 3}, {4, 3},
+                                 {4, 4}, {-2, 4}});
+  o.start = point{2, 1};
+  const auto up_right = orthowatch::solve(boxes.data(), 18, o);
+  CHECK(up_right.points == std::vector<point>{{2, 1}, {2, 3}, {7, 3}});
+  CHECK(covers(boxes, up_right));
+}
+
+TEST_CASE("Theorem 9's reaches: the monotone stacks equal a scan") {
+  // X_t = the right end of the last slab from t on that holds I_t; X'_t the mirror image.
+  std::mt19937 rng(9);
+  for (int round = 0; round < 400; ++round) {
+    orthowatch::slabs s;
+    const int k = 1 + static_cast<int>(rng() % 12);
+    for (int t = 0; t <= k; ++t) s.x.push_back(t);
+    for (int t = 0; t < k; ++t) {
+      const double lo = static_cast<double>(rng() % 5);
+      s.lo.push_back(lo);
+      s.hi.push_back(lo + 1 + static_cast<double>(rng() % 5));
+    }
+    const orthowatch::detail::rectangle_reaches reaches(s);
+    auto holds = [&](int t, int q) { return s.lo[q] <= s.lo[t] && s.hi[t] <= s.hi[q]; };
+    for (int t = 0; t < k; ++t) {
+      int right = t, left = t;
+      while (right + 1 < k && holds(t, right + 1)) ++right;
+      while (left > 0 && holds(t, left - 1)) --left;
+      CHECK(reaches.reach_right[t] == s.x[right + 1]);
+      CHECK(reaches.reach_left[t] == s.x[left]);
+    }
+  }
+}
+
+TEST_CASE("a start off the boundary is refused, and so is a polygon monotone in neither axis") {
+  const auto z = test::flat({{0, 0}, {2, 0}, {2, 2}, {3, 2}, {3, 3}, {1, 3}, {1, 1}, {0, 1}});
+  orthowatch::solve_options o;
+  o.method = orthowatch::algorithm::optimal;
   o.start = point{0.5, 0.5};  // inside P, not on its boundary
   CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, o), orthowatch::invalid_start_error);
   // A spiral is neither x- nor y-monotone.

@@ -183,7 +183,9 @@ def solve(
     with y in the rightmost column's: docs/optimal.md, Theorem 3), and under ``"axis"`` from a
     ``start`` on the leftmost or the rightmost wall (Theorem 4); under ``"axis"`` without
     ``start`` and from any other ``start`` by exact polynomial programmes (Theorems 7 and 8),
-    which stop after 2^25 and 2^22 steps; other cases raise InvalidArgumentError);
+    which stop after 2^25 and 2^22 steps, and under ``"rect"`` from any other ``start`` by an
+    exact search over every route (Theorem 9), which stops after 2^22 steps; a programme that
+    reaches its limit raises InvalidArgumentError);
     ``start`` (fixed variant) is a point on the boundary of P where the route must begin.
     ``orientation``: ``"x"`` solves the polygon as given (x-monotone, else a path polygon of its
     vertical decomposition); ``"y"`` with x and y swapped (y-monotone, else a path polygon of its

@@ -21,6 +21,7 @@
 #include "optimal_axis.hpp"
 #include "optimal_axis_float.hpp"
 #include "optimal_axis_start.hpp"
+#include "optimal_rect_start.hpp"
 #include "paper.hpp"
 #include "path.hpp"
 #include "polygon.hpp"
@@ -38,10 +39,10 @@ inline constexpr const char* version = "0.1.0";
 // paper: the seed paper's method (docs/paper-algorithm.md). heuristic: the paper's route,
 // simplified while an exact coverage test allows (heuristic.hpp, docs/heuristic.md); best effort,
 // not optimal. optimal: fewest bends, then least length, over all routes (optimal.hpp,
-// optimal_axis.hpp, optimal_axis_float.hpp, optimal_axis_start.hpp, docs/optimal.md); so far
-// proved and implemented without a start point and, under "axis", from every start (by
-// polynomial programmes with a step limit, except Theorem 4's O(n) wall starts), and under
-// "rect" from a start that sees all of P on one side of it.
+// optimal_axis.hpp, optimal_axis_float.hpp, optimal_axis_start.hpp, optimal_rect_start.hpp,
+// docs/optimal.md) for x- or y-monotone polygons, in both models, with and without a start
+// point: O(n) under "rect" without a start and from a start that sees all of P on one side of
+// it, and from an end wall under "axis"; otherwise by exact programmes with a step limit.
 enum class algorithm { paper, heuristic, optimal };
 
 inline const char* algorithm_name(algorithm a) {
@@ -220,52 +221,28 @@ inline solution paper_solution(const double* xy, std::size_t n, const solve_opti
   return {std::move(in_x->path), orientation::x};
 }
 
-// The interval [lo, hi] as text.
-inline std::string interval_text(double lo, double hi) {
-  return "[" + format_number(lo) + ", " + format_number(hi) + "]";
-}
-
-// Theorem 3's boxes U_L and U_R of a frame's slabs, as text in the caller's coordinates
-// (`swap`: the slabs are those of the y frame, where x and y are swapped).
-inline std::string start_boxes(const slabs& s, bool swap) {
-  const double A = s.x[left_funnel_end(s)], B = s.x[right_funnel_end(s)];
-  auto box = [swap](double x0, double x1, double y0, double y1) {
-    const std::string xs = interval_text(x0, x1), ys = interval_text(y0, y1);
-    return swap ? ys + " x " + xs : xs + " x " + ys;
-  };
-  return "U_L = " + box(s.x.front(), A, s.lo.front(), s.hi.front()) +
-         ", U_R = " + box(B, s.x.back(), s.lo.back(), s.hi.back()) +
-         (swap ? " (y frame)" : " (x frame)");
-}
-
-// The optimum in one frame, or, for a start that the theorems do not cover ("rect" only), what
-// they cover in that frame (Theorem 3's boxes).
-struct framed_optimum {
-  std::optional<route> path;
-  std::string covered;
-};
-
-// The optimal route in the x frame of ring r, from the start if there is one.
-inline framed_optimum optimal_in_x_frame(const ring& r, const std::optional<point>& start,
-                                         visibility model, bool swap = false) {
+// The optimal route in the x frame of ring r, from the start if there is one. Under "rect" a
+// start outside Theorem 3's boxes takes the exact search of Theorem 9, or, if `search` is false,
+// std::nullopt (the caller tries the y frame's boxes first).
+inline std::optional<route> optimal_in_x_frame(const ring& r, const std::optional<point>& start,
+                                               visibility model, bool search) {
   const slabs s = decompose_x_monotone(r);
-  if (!start)
-    return {model == visibility::rect ? optimal_route_rect(s) : optimal_route_axis(s), {}};
+  if (!start) return model == visibility::rect ? optimal_route_rect(s) : optimal_route_axis(s);
   check_start(r, *start);
-  if (model == visibility::axis) return {optimal_route_axis_from_anywhere(s, *start), {}};
-  std::optional<route> found = optimal_route_rect_from(s, *start);
-  if (found) return {std::move(found), {}};
-  return {std::nullopt, start_boxes(s, swap)};
+  if (model == visibility::axis) return optimal_route_axis_from_anywhere(s, *start);
+  if (search) return optimal_route_rect_from_anywhere(s, *start);
+  return optimal_route_rect_from(s, *start);
 }
 
-inline framed_optimum optimal_in_y_frame(const double* xy, std::size_t n,
-                                         const std::optional<point>& start, visibility model) {
+inline std::optional<route> optimal_in_y_frame(const double* xy, std::size_t n,
+                                               const std::optional<point>& start,
+                                               visibility model, bool search) {
   return in_caller_coordinates(xy, n, start, [&] {
     const std::vector<double> yx = transposed(xy, n);
     const ring r = ring::from_xy(yx.data(), n);
     try {
-      framed_optimum found = optimal_in_x_frame(r, swapped(start), model, true);
-      if (found.path) *found.path = swapped(std::move(*found.path));
+      std::optional<route> found = optimal_in_x_frame(r, swapped(start), model, search);
+      if (found) *found = swapped(std::move(*found));
       return found;
     } catch (const not_monotone_error& e) {
       throw not_monotone_error(e.vertex(), "polygon is not y-monotone (orientation 'y'; vertex " +
@@ -274,31 +251,23 @@ inline framed_optimum optimal_in_y_frame(const double* xy, std::size_t n,
   });
 }
 
-// Why a start point is refused under "rect": Theorem 3 (docs/optimal.md) covers only starts in
-// U_L or U_R, the starts that see all of P on one side of them. (Under "axis" every boundary
-// start is answered: Theorems 4 and 8.)
-inline invalid_argument_error start_not_proved(point start, const std::string& covered) {
-  return invalid_argument_error(
-      "algorithm 'optimal' with a start point is proved and implemented only for starts that see "
-      "all of P on one side of them (docs/optimal.md, Theorem 3); start " + format_point(start) +
-      " lies in none of " + covered + "; use algorithm 'heuristic' or 'paper'");
-}
-
-// Theorems 1, 3, 4, 6 and 8 are about every route in P, so one monotone frame is enough: x when
-// the polygon is x-monotone, else y when it is y-monotone. Under "rect" with a start point, a
-// polygon monotone in both is tried in the y frame too when the x frame's theorem does not cover
-// the start. Path polygons are not covered by the theory yet.
+// Theorems 1, 3, 4, 6, 7, 8 and 9 are about every route in P, so one monotone frame is enough: x
+// when the polygon is x-monotone, else y when it is y-monotone. Under "rect" with a start point
+// outside the x frame's boxes, a polygon monotone in both directions tries the y frame's boxes
+// (Theorem 3, O(n)) before the search of Theorem 9. Path polygons are not covered by the theory
+// yet.
 inline solution optimal_solution(const double* xy, std::size_t n, const solve_options& options) {
   const std::optional<point>& start = options.start;
-  std::string refused_in_x;
   if (options.frame != orientation::y) {
     const ring r = ring::from_xy(xy, n);
     try {
-      framed_optimum in_x = optimal_in_x_frame(r, start, options.model);
-      if (in_x.path) return {std::move(*in_x.path), orientation::x};
-      if (options.frame == orientation::x || !is_y_monotone(r))
-        throw start_not_proved(*start, in_x.covered);
-      refused_in_x = in_x.covered + "; ";
+      const bool y_boxes_first = options.frame == orientation::automatic && start &&
+                                 options.model == visibility::rect && is_y_monotone(r);
+      if (std::optional<route> in_x = optimal_in_x_frame(r, start, options.model, !y_boxes_first))
+        return {std::move(*in_x), orientation::x};
+      if (std::optional<route> in_y = optimal_in_y_frame(xy, n, start, options.model, false))
+        return {std::move(*in_y), orientation::y};
+      return {std::move(*optimal_in_x_frame(r, start, options.model, true)), orientation::x};
     } catch (const not_monotone_error& e) {
       if (options.frame == orientation::x) throw;
       if (!is_y_monotone(r))
@@ -307,9 +276,7 @@ inline solution optimal_solution(const double* xy, std::size_t n, const solve_op
                                                  "'optimal' needs a polygon monotone in x or in y");
     }
   }
-  framed_optimum in_y = optimal_in_y_frame(xy, n, start, options.model);
-  if (!in_y.path) throw start_not_proved(*start, refused_in_x + in_y.covered);
-  return {std::move(*in_y.path), orientation::y};
+  return {std::move(*optimal_in_y_frame(xy, n, start, options.model, true)), orientation::y};
 }
 
 }  // namespace detail

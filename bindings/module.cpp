@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include <chrono>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,7 +34,7 @@ struct solve_result {
 solve_result solve_raw(const vertex_array& vertices, const std::string& visibility,
                        const std::string& algorithm,
                        const std::optional<std::tuple<double, double>>& start,
-                       const std::string& orientation) {
+                       const std::string& orientation, std::optional<std::uint64_t> max_steps) {
   if (vertices.ndim() != 2 || vertices.shape(1) != 2)
     throw orthowatch::invalid_argument_error("vertices must be an (n, 2) array");
   orthowatch::solve_options options;
@@ -41,6 +42,7 @@ solve_result solve_raw(const vertex_array& vertices, const std::string& visibili
   options.model = orthowatch::parse_visibility(visibility);
   options.method = orthowatch::parse_algorithm(algorithm);
   if (start) options.start = orthowatch::point{std::get<0>(*start), std::get<1>(*start)};
+  if (max_steps) options.step_limit = static_cast<std::size_t>(*max_steps);
   const double* xy = vertices.data();
   const auto n = static_cast<std::size_t>(vertices.shape(0));
   solve_result out;
@@ -71,8 +73,8 @@ py::array_t<double> points_array(orthowatch::route&& r) {
 py::tuple solve(const vertex_array& vertices, const std::string& visibility,
                 const std::string& algorithm,
                 const std::optional<std::tuple<double, double>>& start,
-                const std::string& orientation) {
-  solve_result res = solve_raw(vertices, visibility, algorithm, start, orientation);
+                const std::string& orientation, std::optional<std::uint64_t> max_steps) {
+  solve_result res = solve_raw(vertices, visibility, algorithm, start, orientation, max_steps);
   orthowatch::route& r = res.found.path;
   const std::size_t bends = r.bends();
   const double length = r.length();
@@ -83,8 +85,8 @@ py::tuple solve(const vertex_array& vertices, const std::string& visibility,
 py::tuple solve_timed(const vertex_array& vertices, const std::string& visibility,
                       const std::string& algorithm,
                       const std::optional<std::tuple<double, double>>& start,
-                      const std::string& orientation) {
-  solve_result res = solve_raw(vertices, visibility, algorithm, start, orientation);
+                      const std::string& orientation, std::optional<std::uint64_t> max_steps) {
+  solve_result res = solve_raw(vertices, visibility, algorithm, start, orientation, max_steps);
   orthowatch::route& r = res.found.path;
   const std::size_t bends = r.bends();
   const double length = r.length();
@@ -173,9 +175,11 @@ PYBIND11_MODULE(_core, m) {
   m.attr("version") = orthowatch::version;
   m.def("solve", &solve, py::arg("vertices"), py::arg("visibility"), py::arg("algorithm"),
         py::arg("start") = py::none(), py::arg("orientation") = "auto",
+        py::arg("max_steps") = py::none(),
         "Solve for an (n, 2) float64 vertex array; returns (points, bends, length, frame).");
   m.def("solve_timed", &solve_timed, py::arg("vertices"), py::arg("visibility"),
         py::arg("algorithm"), py::arg("start") = py::none(), py::arg("orientation") = "auto",
+        py::arg("max_steps") = py::none(),
         "Like solve, and also the seconds spent in the C++ core alone.");
   m.def("validate", &validate, py::arg("vertices"), py::arg("x_monotone"),
         "Raise the error solve would raise for these vertices (x_monotone) or that any simple "

@@ -163,3 +163,47 @@ def test_optimal_lengths_are_exact_at_extreme_magnitudes():
     route = orthowatch.solve(P, algorithm="optimal")
     bends, length, _ = optimal_rect_float(as_fraction_ring(P.tolist()))
     assert (route.bends, exact_length(route.points)) == (bends, length) and bends == 2
+
+
+def test_max_steps_replaces_the_step_limit_of_the_exact_programmes():
+    Z = [(0, 0), (2, 0), (2, 2), (3, 2), (3, 3), (1, 3), (1, 1), (0, 1)]
+    cases = [("rect", (1, 1.5), "Theorem 9"), ("axis", (1, 1.5), "Theorem 8"),
+             ("axis", None, "Theorem 7")]
+    for visibility, start, theorem in cases:
+        with pytest.raises(orthowatch.InvalidArgumentError,
+                           match=theorem + r".*limit of 3 steps.*raise it \(max_steps\)"):
+            orthowatch.solve(Z, visibility=visibility, algorithm="optimal", start=start,
+                             orientation="x", max_steps=3)
+        default = orthowatch.solve(Z, visibility=visibility, algorithm="optimal", start=start,
+                                   orientation="x")
+        for limit in (10_000, np.int64(10_000), 2**63 - 1):
+            route = orthowatch.solve(Z, visibility=visibility, algorithm="optimal", start=start,
+                                     orientation="x", max_steps=limit)
+            assert route.points.tolist() == default.points.tolist()
+    # The O(n) cases take no steps.
+    assert orthowatch.solve(Z, algorithm="optimal", max_steps=1).bends == 0
+    assert orthowatch.solve(Z, algorithm="optimal", start=(0, 0), max_steps=1).bends == 1
+
+
+@pytest.mark.parametrize("bad", [0, -1, 2**63, 1.5, True, "10", None])
+def test_max_steps_must_be_a_positive_integer_for_algorithm_optimal(bad):
+    Z = [(0, 0), (2, 0), (2, 2), (3, 2), (3, 3), (1, 3), (1, 1), (0, 1)]
+    if bad is None:  # a limit for an algorithm that has none
+        with pytest.raises(orthowatch.InvalidArgumentError, match="'optimal' only"):
+            orthowatch.solve(Z, algorithm="paper", max_steps=100)
+        return
+    with pytest.raises(orthowatch.InvalidArgumentError, match="max_steps must be"):
+        orthowatch.solve(Z, algorithm="optimal", max_steps=bad)
+
+
+def test_cli_takes_max_steps(tmp_path):
+    path = tmp_path / "z.json"
+    path.write_text(json.dumps({"vertices": [[0, 0], [2, 0], [2, 2], [3, 2], [3, 3], [1, 3],
+                                             [1, 1], [0, 1]]}))
+    cmd = [sys.executable, "-m", "orthowatch", "solve", str(path), "--algorithm", "optimal",
+           "--visibility", "axis", "--json", "--max-steps"]
+    out = subprocess.run(cmd + ["100000"], capture_output=True, text=True, check=True)
+    assert json.loads(out.stdout)["bends"] == 0
+    bad = subprocess.run(cmd + ["3"], capture_output=True, text=True)
+    assert bad.returncode == 2
+    assert len(bad.stderr.strip().splitlines()) == 1 and "limit of 3 steps" in bad.stderr

@@ -405,6 +405,11 @@ TEST_CASE("Theorem 9: \"rect\" from a start in neither box, and its state limit"
   CHECK(orthowatch::optimal_route_rect_from_anywhere(s, {1, 1.5}, 1000).points == u_turn.points);
   CHECK_THROWS_AS(orthowatch::optimal_route_rect_from_anywhere(s, {1, 1.5}, 5),
                   orthowatch::invalid_argument_error);
+  o.step_limit = 5;  // the same limit through solve
+  CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, o), orthowatch::invalid_argument_error);
+  o.step_limit = 1000;
+  CHECK(orthowatch::solve(z.data(), 8, o).points == u_turn.points);
+  o.step_limit.reset();
   // docs/optimal.md's counterexample to the universal ends: from (4, 0.5) right along y = 0.5 to
   // x = 5, then up to 3, watching the leftmost column through [4, 5] x [1, 2]: 1 bend, 3.5.
   const auto ends = test::flat({{3, 1}, {4, 1}, {4, 0}, {5, 0}, {5, 1}, {6, 1}, {6, 3}, {7, 3},

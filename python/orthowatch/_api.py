@@ -161,6 +161,24 @@ def _start_tuple(start: Optional[Sequence[float]]) -> Optional[Tuple[float, floa
     return float(coords[0]), float(coords[1])
 
 
+# The largest step limit the core takes (its std::size_t on 64-bit platforms).
+_MAX_STEP_LIMIT = 2**63 - 1
+
+
+def _step_limit(max_steps: Optional[int], algorithm: str) -> Optional[int]:
+    if max_steps is None:
+        return None
+    if algorithm != "optimal":
+        raise InvalidArgumentError(
+            f"max_steps limits algorithm 'optimal' only, not {algorithm!r}")
+    if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)):
+        raise InvalidArgumentError(f"max_steps must be an integer, got {max_steps!r}")
+    if not 1 <= int(max_steps) <= _MAX_STEP_LIMIT:
+        raise InvalidArgumentError(
+            f"max_steps must be between 1 and 2**63 - 1, got {int(max_steps)}")
+    return int(max_steps)
+
+
 def solve(
     polygon: PolygonLike,
     *,
@@ -168,6 +186,7 @@ def solve(
     algorithm: str = "paper",
     start: Optional[Sequence[float]] = None,
     orientation: str = "auto",
+    max_steps: Optional[int] = None,
 ) -> Route:
     """A route that covers the polygon under the chosen visibility model.
 
@@ -186,6 +205,10 @@ def solve(
     which stop after 2^25 and 2^22 steps, and under ``"rect"`` from any other ``start`` by an
     exact search over every route (Theorem 9), which stops after 2^22 steps; a programme that
     reaches its limit raises InvalidArgumentError);
+    ``max_steps`` (``algorithm="optimal"`` only) replaces the exact programmes' step limits
+    (2^25 for Theorem 7, 2^22 for Theorems 8 and 9): a larger one lets them run longer on
+    larger polygons (time and memory grow about in proportion), a smaller one stops them
+    sooner. The O(n) cases take no steps.
     ``start`` (fixed variant) is a point on the boundary of P where the route must begin.
     ``orientation``: ``"x"`` solves the polygon as given (x-monotone, else a path polygon of its
     vertical decomposition); ``"y"`` with x and y swapped (y-monotone, else a path polygon of its
@@ -198,9 +221,10 @@ def solve(
     _check_option("visibility", visibility, VISIBILITY_MODELS)
     _check_option("algorithm", algorithm, ALGORITHMS)
     _check_option("orientation", orientation, ORIENTATIONS)
+    step_limit = _step_limit(max_steps, algorithm)
     vertices = as_vertex_array(polygon)
     points, bends, length, frame = _core.solve(
-        vertices, visibility, algorithm, _start_tuple(start), orientation
+        vertices, visibility, algorithm, _start_tuple(start), orientation, step_limit
     )
     points.setflags(write=False)
     return Route(points, int(bends), float(length), visibility, algorithm, frame)

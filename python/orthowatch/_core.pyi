@@ -13,6 +13,7 @@ def solve(
     algorithm: str,
     start: Optional[Tuple[float, float]] = None,
     orientation: str = "auto",
+    max_steps: Optional[int] = None,
 ) -> Tuple[npt.NDArray[np.float64], int, float, str]: ...
 def solve_timed(
     vertices: npt.NDArray[np.float64],
@@ -20,6 +21,7 @@ def solve_timed(
     algorithm: str,
     start: Optional[Tuple[float, float]] = None,
     orientation: str = "auto",
+    max_steps: Optional[int] = None,
 ) -> Tuple[npt.NDArray[np.float64], int, float, str, float]: ...
 def covers(
     vertices: npt.NDArray[np.float64], route: npt.NDArray[np.float64], visibility: str

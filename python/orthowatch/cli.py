@@ -1,7 +1,7 @@
 """The ``orthowatch`` command line.
 
     orthowatch solve FILE [--visibility rect|axis] [--algorithm paper|heuristic|optimal] [--start X Y]
-                     [--orientation auto|x|y] [--json]
+                     [--orientation auto|x|y] [--max-steps N] [--json]
     orthowatch verify POLYGON_FILE ROUTE_FILE [--visibility rect|axis] [--json]
 
 A polygon file is JSON ``{"vertices": [[x, y], ...]}`` or a GeoJSON Polygon / Feature; a route
@@ -45,6 +45,8 @@ def _build_parser() -> argparse.ArgumentParser:
     solve_cmd.add_argument("--algorithm", choices=ALGORITHMS, default="paper")
     solve_cmd.add_argument("--orientation", choices=ORIENTATIONS, default="auto")
     solve_cmd.add_argument("--start", nargs=2, type=float, metavar=("X", "Y"))
+    solve_cmd.add_argument("--max-steps", type=int, metavar="N",
+                           help="step limit of algorithm 'optimal''s exact programmes")
     solve_cmd.add_argument("--json", action="store_true", help="print one JSON object")
     verify_cmd = commands.add_parser("verify", help="check exactly whether a route covers")
     verify_cmd.add_argument("polygon_file", help="polygon JSON or GeoJSON file, '-' for stdin")
@@ -105,7 +107,7 @@ def _run_solve(args: argparse.Namespace) -> None:
     data = _read_object(args.file, "'vertices'")
     route = solve(
         data, visibility=args.visibility, algorithm=args.algorithm, start=args.start,
-        orientation=args.orientation,
+        orientation=args.orientation, max_steps=args.max_steps,
     )
     print(json.dumps(_route_json(route)) if args.json else _route_summary(route))
 

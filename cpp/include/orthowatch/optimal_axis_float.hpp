@@ -157,8 +157,8 @@ inline bool exact_double(const exact_sum& length, double& out) { return length.e
       "algorithm 'optimal' under visibility 'axis' without a start point runs an exact "
       "polynomial programme (docs/optimal.md, Theorem 7); this polygon needs more than its "
       "limit of " + std::to_string(limit) +
-      " steps (states settled, boundaries scanned): use algorithm 'heuristic' or 'paper', or a "
-      "start point on an end wall");
+      " steps (states settled, boundaries scanned): raise it (max_steps), or use algorithm "
+      "'heuristic' or 'paper', or a start point on an end wall");
 }
 
 // The states a search has reached, in an open-addressing table keyed by the state's index: most

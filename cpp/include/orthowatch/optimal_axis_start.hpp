@@ -38,8 +38,8 @@ namespace detail {
       "algorithm 'optimal' under visibility 'axis' from a start point off the end walls runs an "
       "exact polynomial programme (docs/optimal.md, Theorem 8); this polygon needs more than its "
       "limit of " + std::to_string(limit) +
-      " steps (states reached): use algorithm 'heuristic' or 'paper', or a start point on an "
-      "end wall");
+      " steps (states reached): raise it (max_steps), or use algorithm 'heuristic' or 'paper', "
+      "or a start point on an end wall");
 }
 
 // One watch segment on the grid: the height y[height], met at a grid x in [from, to].

@@ -44,8 +44,8 @@ namespace detail {
       "algorithm 'optimal' under visibility 'rect' from a start point that sees neither side of "
       "P runs an exact search over every route (docs/optimal.md, Theorem 9); this polygon needs "
       "more than its limit of " + std::to_string(limit) +
-      " steps (states reached): use algorithm 'heuristic' or 'paper', or a start point in U_L or "
-      "U_R (Theorem 3)");
+      " steps (states reached): raise it (max_steps), or use algorithm 'heuristic' or 'paper', "
+      "or a start point in U_L or U_R (Theorem 3)");
 }
 
 // How far each slab's rectangle reaches: reach_right[t] = X_t, the largest x with I_t inside

@@ -80,6 +80,10 @@ struct solve_options {
   algorithm method = algorithm::paper;
   std::optional<point> start;  // fixed variant: a point on the boundary of P
   orientation frame = orientation::automatic;
+  // algorithm::optimal only: the step limit of the exact programmes (Theorems 7, 8 and 9), after
+  // which they stop with invalid_argument_error; empty for each one's default
+  // (axis_staircase_state_limit, axis_start_state_limit, rect_start_state_limit).
+  std::optional<std::size_t> step_limit;
 };
 
 // A route and the frame it was found in (never `automatic`).
@@ -225,23 +229,29 @@ inline solution paper_solution(const double* xy, std::size_t n, const solve_opti
 // start outside Theorem 3's boxes takes the exact search of Theorem 9, or, if `search` is false,
 // std::nullopt (the caller tries the y frame's boxes first).
 inline std::optional<route> optimal_in_x_frame(const ring& r, const std::optional<point>& start,
-                                               visibility model, bool search) {
+                                               const solve_options& options, bool search) {
   const slabs s = decompose_x_monotone(r);
-  if (!start) return model == visibility::rect ? optimal_route_rect(s) : optimal_route_axis(s);
+  const std::optional<std::size_t>& limit = options.step_limit;
+  if (!start) {
+    if (options.model == visibility::rect) return optimal_route_rect(s);
+    return optimal_route_axis(s, limit.value_or(axis_staircase_state_limit));
+  }
   check_start(r, *start);
-  if (model == visibility::axis) return optimal_route_axis_from_anywhere(s, *start);
-  if (search) return optimal_route_rect_from_anywhere(s, *start);
+  if (options.model == visibility::axis)
+    return optimal_route_axis_from_anywhere(s, *start, limit.value_or(axis_start_state_limit));
+  if (search)
+    return optimal_route_rect_from_anywhere(s, *start, limit.value_or(rect_start_state_limit));
   return optimal_route_rect_from(s, *start);
 }
 
 inline std::optional<route> optimal_in_y_frame(const double* xy, std::size_t n,
                                                const std::optional<point>& start,
-                                               visibility model, bool search) {
+                                               const solve_options& options, bool search) {
   return in_caller_coordinates(xy, n, start, [&] {
     const std::vector<double> yx = transposed(xy, n);
     const ring r = ring::from_xy(yx.data(), n);
     try {
-      std::optional<route> found = optimal_in_x_frame(r, swapped(start), model, search);
+      std::optional<route> found = optimal_in_x_frame(r, swapped(start), options, search);
       if (found) *found = swapped(std::move(*found));
       return found;
     } catch (const not_monotone_error& e) {
@@ -263,11 +273,11 @@ inline solution optimal_solution(const double* xy, std::size_t n, const solve_op
     try {
       const bool y_boxes_first = options.frame == orientation::automatic && start &&
                                  options.model == visibility::rect && is_y_monotone(r);
-      if (std::optional<route> in_x = optimal_in_x_frame(r, start, options.model, !y_boxes_first))
+      if (std::optional<route> in_x = optimal_in_x_frame(r, start, options, !y_boxes_first))
         return {std::move(*in_x), orientation::x};
-      if (std::optional<route> in_y = optimal_in_y_frame(xy, n, start, options.model, false))
+      if (std::optional<route> in_y = optimal_in_y_frame(xy, n, start, options, false))
         return {std::move(*in_y), orientation::y};
-      return {std::move(*optimal_in_x_frame(r, start, options.model, true)), orientation::x};
+      return {std::move(*optimal_in_x_frame(r, start, options, true)), orientation::x};
     } catch (const not_monotone_error& e) {
       if (options.frame == orientation::x) throw;
       if (!is_y_monotone(r))
@@ -276,7 +286,7 @@ inline solution optimal_solution(const double* xy, std::size_t n, const solve_op
                                                  "'optimal' needs a polygon monotone in x or in y");
     }
   }
-  return {std::move(*optimal_in_y_frame(xy, n, start, options.model, true)), orientation::y};
+  return {std::move(*optimal_in_y_frame(xy, n, start, options, true)), orientation::y};
 }
 
 }  // namespace detail

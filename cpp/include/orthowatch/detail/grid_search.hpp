@@ -25,9 +25,11 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
+#include "../errors.hpp"
 #include "../optimal.hpp"
 #include "../optimal_axis_float.hpp"
 #include "../route.hpp"
@@ -105,10 +107,14 @@ class start_pair_search {
                     std::optional<std::pair<int, Length>> bound, step_budget& budget)
       : g_(g), ia_(ia), ib_(ib), i0_(i0), v0_(v0), coverage_(coverage),
         bound_(std::move(bound)), budget_(budget), ids_(coverage.ids()) {
-    // Keys are ((point * 4 + move) * 4 + ends) * ids + set: they must fit in 64 bits.
+    // Keys are ((point * 4 + move) * 4 + ends) * ids + set: they must fit in 64 bits. Under
+    // "rect" that allows 2^36 grid points per pair, some 2.6·10^5 values on each axis.
     const std::uint64_t points = static_cast<std::uint64_t>(ib - ia + 1) * g_.y.size();
     if (points > std::numeric_limits<std::uint64_t>::max() / 16 / ids_)
-      budget_.spend(std::numeric_limits<std::size_t>::max());
+      throw invalid_argument_error(
+          "algorithm 'optimal' from this start searches a grid of " + std::to_string(points) +
+          " points for one pair of ends, more than its state keys can hold: use algorithm "
+          "'heuristic' or 'paper'");
   }
 
   // Runs the search; false if a length addition rounded (Length = double only).

@@ -27,7 +27,8 @@ The C++ core (``optimal_axis_float.hpp``) searches the same graph with cuts that
 answer; this module searches it plainly.
 
 ``best_route_from`` is Theorem 8's programme for the fixed variant (a route from a given start):
-the same coverage test, and a search over every route on the grid of Lemma 3, in any shape.
+the same coverage test, and a search over every route on the grid of Lemma 3, in any shape
+(tests/grid_routes.py, shared with Theorem 9's Python programme in tests/rect_start.py).
 """
 
 from __future__ import annotations
@@ -36,13 +37,12 @@ import heapq
 from fractions import Fraction
 
 from end_constraints import columns as _columns
+from grid_routes import best_from_for_ends
+from grid_routes import in_corridor as _in_corridor
+from grid_routes import section as _section
+from grid_routes import simplify as _simplify
 
 __all__ = ["covers_by_extremes", "best_staircase_by_extremes", "best_route_from", "extreme_targets"]
-
-
-def _in_corridor(cols, s, t, y):
-    """Is y in K(s, t) (the intersection over the columns whose open x-range meets (s, t))?"""
-    return all(l <= y <= u for x0, x1, l, u in cols if x0 < t and x1 > s)
 
 
 def _left_targets(cols, a):
@@ -102,11 +102,6 @@ def covers_by_extremes(ring, route, drop=None):
         if not _meets(route, y, x_lo, x_hi):
             return False
     return True
-
-
-def _section(cols, x):
-    ivs = [(l, u) for x0, x1, l, u in cols if x0 <= x <= x1]
-    return min(i[0] for i in ivs), max(i[1] for i in ivs)
 
 
 def best_staircase_by_extremes(ring):
@@ -189,27 +184,9 @@ def _trace(parents, state, xs, Y):
     return _simplify(pts)
 
 
-def _simplify(pts):
-    """Drop the middle points of straight runs (keep U-turn points)."""
-    out = []
-    for p in pts:
-        if len(out) >= 2:
-            o, q = out[-2], out[-1]
-            collinear = (o[0] == q[0] == p[0] and (q[1] - o[1]) * (p[1] - q[1]) > 0) or \
-                (o[1] == q[1] == p[1] and (q[0] - o[0]) * (p[0] - q[0]) > 0)
-            if collinear:
-                out[-1] = p
-                continue
-        out.append(p)
-    return out
-
-
 # --------------------------------------------------------------------------------------------
 # Fixed variant: every route from the start, by Lemma 13 and Lemma 3 alone
 # --------------------------------------------------------------------------------------------
-
-_MOVES = ((1, 0), (-1, 0), (0, 1), (0, -1))  # right, left, up, down (indices into the grid)
-
 
 def best_route_from(ring, start):
     """(bends, length, route) of the best covering route under "axis" that starts at ``start``.
@@ -237,56 +214,10 @@ def best_route_from(ring, start):
 
 
 def _best_from_for_ends(cols, X, Y, s, ia, ib, targets, bound):
-    full = (1 << len(targets)) - 1
-
-    def inside(i, v):
-        lo, hi = _section(cols, X[i])
-        return lo <= Y[v] <= hi
-
-    def step_ok(i, v, j, w):
-        if not (ia <= j <= ib and 0 <= w < len(Y) and inside(j, w)):
-            return False
-        return v != w or _in_corridor(cols, min(X[i], X[j]), max(X[i], X[j]), Y[v])
-
     def met_at(i, v, m):
         for k, (y, x_lo, x_hi) in enumerate(targets):
             if Y[v] == y and x_lo <= X[i] <= x_hi:
                 m |= 1 << k
         return m
 
-    def flags(i, f):
-        return f | (1 if i == ia else 0) | (2 if i == ib else 0)
-
-    heap, done, parents, tick = [], set(), {}, 0
-    i0, v0 = X.index(s[0]), Y.index(s[1])
-    for d in range(4):
-        heapq.heappush(heap, (0, Fraction(0), tick, (i0, v0, d, flags(i0, 0), met_at(i0, v0, 0)),
-                              None))
-        tick += 1
-    while heap:
-        bends, length, _, state, parent = heapq.heappop(heap)
-        if bound is not None and (bends, length) >= bound[:2]:
-            return None
-        if state in done:
-            continue
-        done.add(state)
-        parents[state] = parent
-        i, v, d, f, m = state
-        if f == 3 and m == full:
-            pts = []
-            while state is not None:
-                p = (X[state[0]], Y[state[1]])
-                if not pts or pts[-1] != p:
-                    pts.append(p)
-                state = parents[state]
-            return bends, length, _simplify(pts[::-1])
-        for nd, (di, dv) in enumerate(_MOVES):
-            j, w = i + di, v + dv
-            if not step_ok(i, v, j, w):
-                continue
-            nxt = (j, w, nd, flags(j, f), met_at(j, w, m))
-            if nxt not in done:
-                heapq.heappush(heap, (bends + (nd != d), length + abs(X[j] - X[i]) +
-                                      abs(Y[w] - Y[v]), tick, nxt, state))
-                tick += 1
-    return None
+    return best_from_for_ends(cols, X, Y, s, ia, ib, met_at, (1 << len(targets)) - 1, bound)

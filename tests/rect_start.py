@@ -11,7 +11,8 @@ polygon's coordinates and s's.  So per pair of grid x-values a <= s.x <= b, a Di
 (bends, length) over (grid point, last move, reached x = a, reached x = b, the set of
 rectangles met) searches every route from s, in any shape.
 
-``best_rect_route_from`` is that search, plainly: the set of rectangles met is a bit mask with
+``best_rect_route_from`` is that search, plainly (tests/grid_routes.py, shared with Theorem 8's
+Python programme): the set of rectangles met is a bit mask with
 one bit per column, so it does not use Lemma 14 (a point meets an interval of the rectangles,
 which the C++ core uses to store the set as index intervals).  ``met_columns`` is what
 tests/test_optimal_rect_start.py checks Lemma 14 against.
@@ -19,16 +20,13 @@ tests/test_optimal_rect_start.py checks Lemma 14 against.
 
 from __future__ import annotations
 
-import heapq
 from fractions import Fraction
 
 from end_constraints import _reach_left, _reach_right
 from end_constraints import columns as _columns
+from grid_routes import best_from_for_ends
 
 __all__ = ["best_rect_route_from", "witness_rectangles", "met_columns"]
-
-_MOVES = ((1, 0), (-1, 0), (0, 1), (0, -1))  # right, left, up, down (indices into the grid)
-
 
 def witness_rectangles(cols, a, b):
     """Lemma 1's rectangles for the ends a <= b as two lists of (x_lo, x_hi, l, u) in column
@@ -55,30 +53,6 @@ def met_columns(rectangles, p):
             if x_lo <= p[0] <= x_hi and l <= p[1] <= u]
 
 
-def _section(cols, x):
-    ivs = [(l, u) for x0, x1, l, u in cols if x0 <= x <= x1]
-    return min(i[0] for i in ivs), max(i[1] for i in ivs)
-
-
-def _in_corridor(cols, s, t, y):
-    return all(l <= y <= u for x0, x1, l, u in cols if x0 < t and x1 > s)
-
-
-def _simplify(pts):
-    """Drop the middle points of straight runs (keep U-turn points)."""
-    out = []
-    for p in pts:
-        if len(out) >= 2:
-            o, q = out[-2], out[-1]
-            collinear = (o[0] == q[0] == p[0] and (q[1] - o[1]) * (p[1] - q[1]) > 0) or \
-                (o[1] == q[1] == p[1] and (q[0] - o[0]) * (p[0] - q[0]) > 0)
-            if collinear:
-                out[-1] = p
-                continue
-        out.append(p)
-    return out
-
-
 def best_rect_route_from(ring, start):
     """(bends, length, route) of the best covering route under "rect" that starts at ``start``,
     over every route on the grid of Lemma 3 (Theorem 9)."""
@@ -100,54 +74,9 @@ def best_rect_route_from(ring, start):
 
 
 def _best_for_ends(cols, X, Y, s, ia, ib, rectangles, bound):
-    full = (1 << len(rectangles)) - 1
-
-    def step_ok(i, v, j, w):
-        if not (ia <= j <= ib and 0 <= w < len(Y)):
-            return False
-        lo, hi = _section(cols, X[j])
-        if not lo <= Y[w] <= hi:
-            return False
-        return v != w or _in_corridor(cols, min(X[i], X[j]), max(X[i], X[j]), Y[v])
-
     def met_at(i, v, m):
         for j in met_columns(rectangles, (X[i], Y[v])):
             m |= 1 << j
         return m
 
-    def flags(i, f):
-        return f | (1 if i == ia else 0) | (2 if i == ib else 0)
-
-    heap, done, parents, tick = [], set(), {}, 0
-    i0, v0 = X.index(s[0]), Y.index(s[1])
-    for d in range(4):
-        heapq.heappush(heap, (0, Fraction(0), tick, (i0, v0, d, flags(i0, 0), met_at(i0, v0, 0)),
-                              None))
-        tick += 1
-    while heap:
-        bends, length, _, state, parent = heapq.heappop(heap)
-        if bound is not None and (bends, length) >= bound[:2]:
-            return None
-        if state in done:
-            continue
-        done.add(state)
-        parents[state] = parent
-        i, v, d, f, m = state
-        if f == 3 and m == full:
-            pts = []
-            while state is not None:
-                p = (X[state[0]], Y[state[1]])
-                if not pts or pts[-1] != p:
-                    pts.append(p)
-                state = parents[state]
-            return bends, length, _simplify(pts[::-1])
-        for nd, (di, dv) in enumerate(_MOVES):
-            j, w = i + di, v + dv
-            if not step_ok(i, v, j, w):
-                continue
-            nxt = (j, w, nd, flags(j, f), met_at(j, w, m))
-            if nxt not in done:
-                heapq.heappush(heap, (bends + (nd != d), length + abs(X[j] - X[i]) +
-                                      abs(Y[w] - Y[v]), tick, nxt, state))
-                tick += 1
-    return None
+    return best_from_for_ends(cols, X, Y, s, ia, ib, met_at, (1 << len(rectangles)) - 1, bound)

@@ -47,7 +47,8 @@ def best_from_for_ends(cols, X, Y, s, ia, ib, met_at, full, bound):
     """(bends, length, route) of the best route from s on the grid X x Y with x-extent
     [X[ia], X[ib]] that reaches both ends and whose set met is ``full``, if it beats ``bound``
     (a (bends, length, ...) triple or None); else None.  ``met_at(i, v, m)`` is the set m (an
-    int bit mask) with what the grid point (X[i], Y[v]) meets added."""
+    int bit mask) with what the grid point (X[i], Y[v]) meets added, or None to leave the routes
+    through that state out of the search."""
 
     def step_ok(i, v, j, w):
         if not (ia <= j <= ib and 0 <= w < len(Y)):
@@ -87,8 +88,9 @@ def best_from_for_ends(cols, X, Y, s, ia, ib, met_at, full, bound):
             j, w = i + di, v + dv
             if not step_ok(i, v, j, w):
                 continue
-            nxt = (j, w, nd, flags(j, f), met_at(j, w, m))
-            if nxt not in done:
+            met = met_at(j, w, m)
+            nxt = (j, w, nd, flags(j, f), met)
+            if met is not None and nxt not in done:
                 heapq.heappush(heap, (bends + (nd != d), length + abs(X[j] - X[i]) +
                                       abs(Y[w] - Y[v]), tick, nxt, state))
                 tick += 1

@@ -53,9 +53,11 @@ def met_columns(rectangles, p):
             if x_lo <= p[0] <= x_hi and l <= p[1] <= u]
 
 
-def best_rect_route_from(ring, start):
+def best_rect_route_from(ring, start, one_interval=False):
     """(bends, length, route) of the best covering route under "rect" that starts at ``start``,
-    over every route on the grid of Lemma 3 (Theorem 9)."""
+    over every route on the grid of Lemma 3 (Theorem 9). With ``one_interval``, only over the
+    routes whose every prefix meets one run of consecutive left rectangles and one of right
+    ones (Conjecture 5 says that loses nothing)."""
     ring = [(Fraction(x), Fraction(y)) for x, y in ring]
     s = (Fraction(start[0]), Fraction(start[1]))
     cols = _columns(ring)
@@ -67,16 +69,26 @@ def best_rect_route_from(ring, start):
             ends = witness_rectangles(cols, X[ia], X[ib])
             if ends is None:
                 continue
-            found = _best_for_ends(cols, X, Y, s, ia, ib, ends[0] + ends[1], best)
+            found = _best_for_ends(cols, X, Y, s, ia, ib, ends, best, one_interval)
             if found is not None and (best is None or found[:2] < best[:2]):
                 best = found
     return best
 
 
-def _best_for_ends(cols, X, Y, s, ia, ib, rectangles, bound):
+def _best_for_ends(cols, X, Y, s, ia, ib, ends, bound, one_interval):
+    rectangles = ends[0] + ends[1]
+    sides = [(1 << len(ends[0])) - 1, ((1 << len(ends[1])) - 1) << len(ends[0])]
+
     def met_at(i, v, m):
         for j in met_columns(rectangles, (X[i], Y[v])):
             m |= 1 << j
+        if one_interval and any(_runs(m & side) > 1 for side in sides):
+            return None
         return m
 
     return best_from_for_ends(cols, X, Y, s, ia, ib, met_at, (1 << len(rectangles)) - 1, bound)
+
+
+def _runs(mask):
+    """The number of maximal runs of set bits."""
+    return bin(mask & ~(mask << 1)).count("1")

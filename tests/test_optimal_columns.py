@@ -57,8 +57,8 @@ def assert_optimal(P, visibility, start=None):
 
 @pytest.mark.parametrize("block", range(0, N_POLYGONS, 150))
 def test_optimal_equals_the_brute_force_on_column_polygons(block):
-    seen = {"rect": 0, "rect from a start": 0, "rect from neither box": 0, "axis from a wall": 0, "axis": 0,
-            "axis from a start": 0}
+    seen = {"rect": 0, "rect from a start": 0, "rect from neither box": 0, "axis from a wall": 0,
+            "axis": 0, "axis from a start": 0}
     bends = set()
     for i in range(block, min(block + 150, N_POLYGONS)):
         P = np.array(column_polygon(470000 + i), dtype=np.int64)

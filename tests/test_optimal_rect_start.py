@@ -195,7 +195,8 @@ def test_optimal_rect_from_any_start_on_larger_polygons_equals_theorem_9_in_pyth
     for i in range(30 if FULL else 8):
         P = orthowatch.generate(20 + 4 * i, seed=2000000 + i)
         for s in outside_starts(P, i)[:2]:
-            assert cost(solve_from(P, s, orientation="x")) == best_rect_route_from(P.tolist(), s)[:2]
+            want = best_rect_route_from(P.tolist(), s)
+            assert cost(solve_from(P, s, orientation="x")) == want[:2], (P.tolist(), s)
             checked += 1
     assert checked >= 10, checked
 

@@ -401,7 +401,8 @@ TEST_CASE("Theorem 9: \"rect\" from a start in neither box, and its state limit"
   CHECK(u_turn.bends() == 1);
   CHECK(u_turn.length() == 1.5);
   CHECK(covers(z, u_turn));
-  const orthowatch::slabs s = orthowatch::decompose_x_monotone(orthowatch::ring::from_xy(z.data(), 8));
+  const orthowatch::slabs s =
+      orthowatch::decompose_x_monotone(orthowatch::ring::from_xy(z.data(), 8));
   CHECK(orthowatch::optimal_route_rect_from_anywhere(s, {1, 1.5}, 1000).points == u_turn.points);
   CHECK_THROWS_AS(orthowatch::optimal_route_rect_from_anywhere(s, {1, 1.5}, 5),
                   orthowatch::invalid_argument_error);
@@ -420,9 +421,9 @@ TEST_CASE("Theorem 9: \"rect\" from a start in neither box, and its state limit"
   CHECK(covers(ends, across));
   // ... and to the universal boxes: from (2, 1) up to 3 and right to 7, watching the rightmost
   // column [11, 12] x [1, 2] through [2, 12] x [1, 2] from the start: 1 bend, 7.
-  const auto boxes = test::flat({{-2, 3}, {0, 3}, {0, 2}, {2, 2}, {2, 1}, {3, 1}, {3, 0}, {10, 0},
-                                 {10, 1}, {12, 1}, {12, 2}, {11, 2}, {11, 4}, {7, 4}, {7, 3}, {4, 3},
-                                 {4, 4}, {-2, 4}});
+  const auto boxes = test::flat({{-2, 3}, {0, 3}, {0, 2}, {2, 2}, {2, 1}, {3, 1}, {3, 0},
+                                 {10, 0}, {10, 1}, {12, 1}, {12, 2}, {11, 2}, {11, 4}, {7, 4},
+                                 {7, 3}, {4, 3}, {4, 4}, {-2, 4}});
   o.start = point{2, 1};
   const auto up_right = orthowatch::solve(boxes.data(), 18, o);
   CHECK(up_right.points == std::vector<point>{{2, 1}, {2, 3}, {7, 3}});

@@ -147,7 +147,8 @@ class rectangle_coverage {
   bool right_met(double x, double y, std::size_t& lo, std::size_t& end) const {
     const std::size_t f = first_right_;
     lo = first_index(f, f + right_, [&](std::size_t t) { return reaches_.reach_left[t] <= x; }) - f;
-    end = first_index(f, f + right_, [&](std::size_t t) { return !(s_.lo[t] <= y && y <= s_.hi[t]); }) - f;
+    end = first_index(f, f + right_,
+                      [&](std::size_t t) { return !(s_.lo[t] <= y && y <= s_.hi[t]); }) - f;
     return lo < end;
   }
   // The first t in [from, to) with holds(t), for a predicate false then true; `to` if none.

@@ -79,7 +79,8 @@ py::tuple solve(const vertex_array& vertices, const std::string& visibility,
   const std::size_t bends = r.bends();
   const double length = r.length();
   return py::make_tuple(points_array(std::move(r)), bends, length,
-                        orthowatch::orientation_name(res.found.frame));
+                        orthowatch::orientation_name(res.found.frame),
+                        orthowatch::algorithm_name(res.found.method));
 }
 
 py::tuple solve_timed(const vertex_array& vertices, const std::string& visibility,
@@ -91,7 +92,8 @@ py::tuple solve_timed(const vertex_array& vertices, const std::string& visibilit
   const std::size_t bends = r.bends();
   const double length = r.length();
   return py::make_tuple(points_array(std::move(r)), bends, length,
-                        orthowatch::orientation_name(res.found.frame), res.seconds);
+                        orthowatch::orientation_name(res.found.frame),
+                        orthowatch::algorithm_name(res.found.method), res.seconds);
 }
 
 // Validates a polygon the way solve does (x_monotone) or as any simple orthogonal polygon.

@@ -3,8 +3,8 @@
 Usage: ``python tests/paper_vs_optimum.py [N] [--seed0 S]``
 
 Polygon i (i = 0..N-1) is ``orthowatch.generate(slabs=1 + i % 8, seed=S + i)``.  For each model
-the paper's route ``orthowatch.solve(P, visibility=m)`` (bends, exact length of its points) is
-compared with ``brute_optimal.optimum(P, m)``.  Printed per model: the histogram of the bend
+the paper's route ``orthowatch.solve(P, visibility=m, algorithm="paper")`` (bends, exact length
+of its points) is compared with ``brute_optimal.optimum(P, m)``.  Printed per model: the histogram of the bend
 excess (paper - optimum), how often the paper has equal bends but is longer, and the mean / max
 length excess (absolute and relative) in the equal-bend cases, plus a per-slab-count
 breakdown.  Every paper route is also checked with brute_coverage.covers; any paper route that
@@ -49,7 +49,7 @@ def main(argv=None) -> int:
             slabs, seed = 1 + i % 8, args.seed0 + i
             P = orthowatch.generate(slabs=slabs, seed=seed)
             poly = P.tolist()
-            paper = orthowatch.solve(P, visibility=model)
+            paper = orthowatch.solve(P, visibility=model, algorithm="paper")
             plen = exact_length(paper.points)
             if not covers(poly, paper.points.tolist(), model):
                 problems.append(f"{model} slabs={slabs} seed={seed}: paper route does not cover")

@@ -66,7 +66,7 @@ def exact_length(points: Sequence[Sequence[float]]) -> Fraction:
 
 def assert_same_as_reference(vertices, visibility: str, start=None) -> orthowatch.Route:
     """The C++ route equals the reference route exactly (points, bends, length)."""
-    got = orthowatch.solve(vertices, visibility=visibility, start=start)
+    got = orthowatch.solve(vertices, visibility=visibility, start=start, algorithm="paper")
     want = reference.solve(vertices, visibility=visibility, start=start)
     assert got.points.tolist() == [list(p) for p in want.points], (vertices.tolist(), start)
     assert got.bends == want.bends

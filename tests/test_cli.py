@@ -65,13 +65,15 @@ def parse_json_output(proc: subprocess.CompletedProcess) -> dict:
 
 
 def assert_matches_solve(obj: dict, polygon, **kw) -> None:
+    """The CLI's JSON equals orthowatch.solve with the same options. Every polygon given here is
+    monotone, so the default, algorithm="auto", runs "optimal"."""
     r = orthowatch.solve(polygon, **kw)
     assert obj["route"] == r.points.tolist()  # exact: integral values print as ints, others
     assert all(type(c) in (int, float) for p in obj["route"] for c in p)  # as round-trip floats
     assert obj["bends"] == r.bends and type(obj["bends"]) is int
     assert obj["length"] == r.length
     assert obj["visibility"] == r.visibility == kw.get("visibility", "rect")
-    assert obj["algorithm"] == r.algorithm == "paper"
+    assert obj["algorithm"] == r.algorithm == kw.get("algorithm", "optimal")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -81,9 +83,12 @@ def assert_matches_solve(obj: dict, polygon, **kw) -> None:
 
 def test_solve_json_vertices_file(tmp_path):
     path = write(tmp_path, "u.json", {"vertices": U})
-    obj = parse_json_output(run("solve", path, "--json", cwd=tmp_path))
+    obj = parse_json_output(run("solve", path, "--json", "--algorithm", "paper", cwd=tmp_path))
     assert obj["route"] == U_RECT and obj["bends"] == 0 and obj["length"] == 1
-    assert_matches_solve(obj, U)
+    assert_matches_solve(obj, U, algorithm="paper")
+    by_default = parse_json_output(run("solve", path, "--json", cwd=tmp_path))
+    assert_matches_solve(by_default, U)  # "optimal": also 0 bends and length 1 here
+    assert (by_default["bends"], by_default["length"]) == (0, 1)
 
 
 @pytest.mark.parametrize("seed", range(4))
@@ -113,40 +118,44 @@ def test_geojson_files(tmp_path, kind):
                                     "geometry": geometry, "id": 7},
     }[kind]
     path = write(tmp_path, "u.geojson", data)
-    obj = parse_json_output(run("solve", path, "--json"))
+    obj = parse_json_output(run("solve", path, "--json", "--algorithm", "paper"))
     assert obj["route"] == U_RECT
-    assert_matches_solve(obj, data)
+    assert_matches_solve(obj, data, algorithm="paper")
+    assert_matches_solve(parse_json_output(run("solve", path, "--json")), data)
 
 
 def test_stdin(tmp_path):
-    obj = parse_json_output(run("solve", "-", "--json", stdin=json.dumps({"vertices": U})))
+    paper = ("solve", "-", "--json", "--algorithm", "paper")
+    obj = parse_json_output(run(*paper, stdin=json.dumps({"vertices": U})))
     assert obj["route"] == U_RECT
     geo = json.dumps({"type": "Feature", "geometry": {"type": "Polygon", "coordinates": [closed(U)]}})
-    assert parse_json_output(run("solve", "-", "--json", stdin=geo))["route"] == U_RECT
+    assert parse_json_output(run(*paper, stdin=geo))["route"] == U_RECT
 
 
 def test_visibility_axis(tmp_path):
     path = write(tmp_path, "u.json", {"vertices": U})
-    obj = parse_json_output(run("solve", path, "--visibility", "axis", "--json"))
+    obj = parse_json_output(run("solve", path, "--visibility", "axis", "--json", "--algorithm",
+                                "paper"))
     assert obj["route"] == U_AXIS and obj["visibility"] == "axis" and obj["length"] == 3
-    assert_matches_solve(obj, U, visibility="axis")
+    assert_matches_solve(obj, U, visibility="axis", algorithm="paper")
     explicit = parse_json_output(run("solve", path, "--visibility", "rect", "--json"))
     assert explicit == parse_json_output(run("solve", path, "--json"))
 
 
 def test_orientation(tmp_path):
-    # Z under "axis": 2 bends in the x frame, one vertical segment in the y frame (auto's pick).
+    # Z under "axis", the paper's method: 2 bends in the x frame, one vertical segment in the y
+    # frame (auto's pick).
     z = [[0, 0], [2, 0], [2, 2], [3, 2], [3, 3], [1, 3], [1, 1], [0, 1]]
     path = write(tmp_path, "z.json", {"vertices": z})
-    auto = parse_json_output(run("solve", path, "--visibility", "axis", "--json"))
+    paper = ("--visibility", "axis", "--algorithm", "paper")
+    auto = parse_json_output(run("solve", path, *paper, "--json"))
     assert auto["orientation"] == "y" and auto["route"] == [[2, 0], [2, 3]]
-    assert auto == parse_json_output(run("solve", path, "--visibility", "axis",
-                                         "--orientation", "auto", "--json"))
-    x = parse_json_output(run("solve", path, "--visibility", "axis", "--orientation", "x",
-                              "--json"))
+    assert auto == parse_json_output(run("solve", path, *paper, "--orientation", "auto",
+                                         "--json"))
+    x = parse_json_output(run("solve", path, *paper, "--orientation", "x", "--json"))
     assert x["orientation"] == "x" and x["bends"] == 2
-    assert_matches_solve(x, z, visibility="axis", orientation="x")
-    text = run("solve", path, "--visibility", "axis").stdout
+    assert_matches_solve(x, z, visibility="axis", orientation="x", algorithm="paper")
+    text = run("solve", path, *paper).stdout
     assert "y frame" in text
     bad = run("solve", path, "--orientation", "diagonal")
     assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1
@@ -163,27 +172,50 @@ def test_start(tmp_path, start):
 
 def test_start_worked_example(tmp_path):
     path = write(tmp_path, "u.json", {"vertices": U})
-    obj = parse_json_output(run("solve", path, "--start", "0", "0", "--json"))
+    obj = parse_json_output(run("solve", path, "--start", "0", "0", "--json", "--algorithm",
+                                "paper"))
     assert obj["route"] == U_RECT_FROM_ORIGIN and obj["bends"] == 1 and obj["length"] == 3
 
 
 def test_negative_start_coordinates(tmp_path):
     shifted = [[x - 5, y - 7] for x, y in U]
     path = write(tmp_path, "s.json", {"vertices": shifted})
-    obj = parse_json_output(run("solve", path, "--start", "-5", "-7", "--json"))
+    obj = parse_json_output(run("solve", path, "--start", "-5", "-7", "--json", "--algorithm",
+                                "paper"))
     assert obj["route"] == [[x - 5, y - 7] for x, y in U_RECT_FROM_ORIGIN]
 
 
 def test_human_summary(tmp_path):
     path = write(tmp_path, "u.json", {"vertices": U})
-    proc = run("solve", path, "--start", "0", "0")
+    proc = run("solve", path, "--start", "0", "0", "--algorithm", "paper")
     assert proc.returncode == 0 and proc.stderr == ""
     text = proc.stdout
+    assert "paper algorithm" in text
     assert "bends" in text and "length" in text
     assert "1 bends" in text and "length 3" in text
     assert "(0, 0) -> (0, 1) -> (2, 1)" in text
     with pytest.raises(json.JSONDecodeError):
         json.loads(text)
+
+
+def test_the_default_algorithm_is_auto(tmp_path):
+    """No --algorithm: "optimal" on a monotone polygon, the paper's method on a spiral (a path
+    polygon monotone in neither direction); the output names the algorithm that ran."""
+    u = write(tmp_path, "u.json", {"vertices": U})
+    for args in ((), ("--algorithm", "auto")):
+        obj = parse_json_output(run("solve", u, "--start", "0", "0", "--json", *args))
+        assert obj["algorithm"] == "optimal"
+        assert_matches_solve(obj, U, start=(0, 0))
+        # From the wall corner (0, 0) one segment along the floor sees all of U (Theorem 3).
+        assert obj["route"] == [[0, 0], [2, 0]] and obj["bends"] == 0
+    assert "optimal algorithm" in run("solve", u).stdout
+    spiral = orthowatch.generate(40, kind="spiral", seed=1).tolist()
+    path = write(tmp_path, "spiral.json", {"vertices": spiral})
+    obj = parse_json_output(run("solve", path, "--json"))
+    assert obj["algorithm"] == "paper"
+    assert obj["route"] == orthowatch.solve(spiral, algorithm="paper").points.tolist()
+    refused = run("solve", path, "--algorithm", "optimal")
+    assert refused.returncode == 2 and "y-monotone" in refused.stderr
 
 
 def test_version():

@@ -523,7 +523,7 @@ def small_combs(draw):
 def test_random_walks_solve_or_raise_invalid_polygon(verts, visibility):
     assert 4 <= len(verts) <= 12
     try:
-        route = orthowatch.solve(verts, visibility=visibility)
+        route = orthowatch.solve(verts, visibility=visibility, algorithm="paper")
     except InvalidPolygonError as err:  # NotMonotoneError included
         assert err.defect in KEYWORD
         assert isinstance(err, NotMonotoneError) == (err.defect in ("not_monotone",

@@ -44,7 +44,7 @@ def compare_with_optimum(polygons, visibility, label):
     paper_extra, heuristic_extra = Counter(), Counter()
     equal_bends_longer = 0
     for P in polygons:
-        paper = orthowatch.solve(P, visibility=visibility)
+        paper = orthowatch.solve(P, visibility=visibility, algorithm="paper")
         heur = orthowatch.solve(P, visibility=visibility, algorithm="heuristic")
         assert heur.algorithm == "heuristic"
         assert brute_coverage.covers(P, heur.points.tolist(), visibility)
@@ -87,7 +87,7 @@ def test_fixed_variant_keeps_the_start_and_covers(visibility):
         i = rng.randrange(n)
         a, b = P[i], P[(i + 1) % n]
         for start in (a, ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2)):
-            paper = orthowatch.solve(P, visibility=visibility, start=start)
+            paper = orthowatch.solve(P, visibility=visibility, start=start, algorithm="paper")
             heur = orthowatch.solve(P, visibility=visibility, start=start, algorithm="heuristic")
             points = heur.points.tolist()
             assert points[0] == [float(start[0]), float(start[1])]

@@ -20,8 +20,10 @@ from shapely.geometry.polygon import orient
 
 import orthowatch
 from orthowatch import InvalidArgumentError, InvalidPolygonError, Route
+from paper_solve import paper_solve
 
-# The U polygon of the README. Distinct x: 0 < 1 < 2 < 3, so m = 3 slabs:
+# The U polygon of the README, and its route by the paper's method (algorithm="paper").
+# Distinct x: 0 < 1 < 2 < 3, so m = 3 slabs:
 #   slab 0 = [0,1] x [0,3], slab 1 = [1,2] x [0,1], slab 2 = [2,3] x [0,3].
 # Section 2: the corridor starts [0,3]; slab 1 meets it -> [0,1]; slab 2 meets it -> [0,1].
 #   One group (k = 1), corridor [m_1, M_1] = [0, 1].
@@ -81,8 +83,8 @@ class _GeoThing:
 
 
 def test_u_and_rectangle_routes():
-    assert orthowatch.solve(np.array(U, dtype=np.float64)).points.tolist() == U_RECT_ROUTE
-    assert orthowatch.solve(np.array(RECT, dtype=np.float64)).points.tolist() == RECT_ROUTE
+    assert paper_solve(np.array(U, dtype=np.float64)).points.tolist() == U_RECT_ROUTE
+    assert paper_solve(np.array(RECT, dtype=np.float64)).points.tolist() == RECT_ROUTE
 
 
 # ---------------------------------------------------------------------------------------------
@@ -140,7 +142,7 @@ def test_shapely_ring_really_repeats_the_first_vertex():
     # The shapely form above is only a test of the closing vertex if shapely closes the ring.
     ring = list(sg.Polygon(U).exterior.coords)
     assert len(ring) == len(U) + 1 and ring[0] == ring[-1]
-    assert orthowatch.solve(sg.Polygon(U)).points.tolist() == U_RECT_ROUTE
+    assert paper_solve(sg.Polygon(U)).points.tolist() == U_RECT_ROUTE
 
 
 def test_float32_values_are_used_exactly():
@@ -148,16 +150,16 @@ def test_float32_values_are_used_exactly():
     scaled = np.array(U, dtype=np.float32) * np.float32(0.1) + np.float32(0.3)
     exact64 = scaled.astype(np.float64)
     assert not np.array_equal(exact64, np.array(U) * 0.1 + 0.3)  # the values really differ
-    _same(orthowatch.solve(scaled), orthowatch.solve(exact64))
+    _same(paper_solve(scaled), paper_solve(exact64))
     # and the route points are among the exact float32 values: (1,1)-(2,1) scaled
     np.testing.assert_array_equal(
-        orthowatch.solve(scaled).points, exact64[[5, 4]]  # vertices (1,1) and (2,1)
+        paper_solve(scaled).points, exact64[[5, 4]]  # vertices (1,1) and (2,1)
     )
 
 
 def test_vertices_key_takes_precedence_over_type():
     mapping = {"type": "Polygon", "coordinates": [_closed(RECT)], "vertices": U}
-    assert orthowatch.solve(mapping).points.tolist() == U_RECT_ROUTE
+    assert paper_solve(mapping).points.tolist() == U_RECT_ROUTE
 
 
 # ---------------------------------------------------------------------------------------------
@@ -218,7 +220,7 @@ def test_integers_above_2_53_that_a_double_cannot_hold_are_rejected(vertices):
 
 def test_integers_up_to_2_53_are_accepted_exactly():
     big = 2**53
-    r = orthowatch.solve(np.array(_rect_with(big), dtype=np.int64), visibility="axis",
+    r = paper_solve(np.array(_rect_with(big), dtype=np.int64), visibility="axis",
                          orientation="x")
     # One slab, y_1 = M_1 = 1, no trimming under "axis": Pi = (0, 1), (2**53, 1).
     assert r.points.tolist() == [[0.0, 1.0], [float(big), 1.0]]
@@ -492,7 +494,7 @@ def test_route_object(polygon, visibility, start):
     assert not pts.flags.writeable
     with pytest.raises(ValueError):
         pts[0, 0] = 123.0
-    assert r.visibility == visibility and r.algorithm == "paper"
+    assert r.visibility == visibility and r.algorithm == "optimal"  # the default, on monotone P
     assert type(r.bends) is int and r.bends == max(len(pts) - 2, 0)
     assert type(r.length) is float
     assert r.length == float(_exact_length(pts))  # float(Fraction) is correctly rounded
@@ -530,14 +532,14 @@ def test_route_is_frozen():
 
 
 def test_single_point_route_geo_interface_round_trips():
-    r = orthowatch.solve(RECT)
+    r = paper_solve(RECT)
     assert r.points.tolist() == RECT_ROUTE and r.bends == 0 and r.length == 0.0
     assert r.__geo_interface__ == {"type": "Point", "coordinates": (0.0, 1.0)}
     assert sg.shape(r.__geo_interface__).equals(sg.Point(0, 1))
 
 
 def test_line_route_geo_interface_round_trips():
-    r = orthowatch.solve(U)
+    r = paper_solve(U)
     assert r.__geo_interface__ == {"type": "LineString", "coordinates": [(1.0, 1.0), (2.0, 1.0)]}
     assert sg.shape(r.__geo_interface__).equals(sg.LineString(U_RECT_ROUTE))
 
@@ -558,7 +560,7 @@ def test_length_is_correctly_rounded_for_an_adversarial_route():
     # Exact length = H + (x1 - x0) = 1 + 2**-52 + 2**-53 - 2**-160, just below the midpoint
     # between 1 + 2**-52 and 1 + 2**-51, so the rounded exact length is 1 + 2**-52.
     x0, x1, h = 2.0**-160, 2.0**-53, 1 + 2.0**-52
-    r = orthowatch.solve([(x0, 0), (x1, 0), (x1, h), (x0, h)], visibility="axis", start=(x0, 0))
+    r = paper_solve([(x0, 0), (x1, 0), (x1, h), (x0, h)], visibility="axis", start=(x0, 0))
     assert r.points.tolist() == [[x0, 0.0], [x0, h], [x1, h]]
     exact = Fraction(h) + Fraction(x1) - Fraction(x0)
     assert float(exact) == 1 + 2.0**-52
@@ -579,7 +581,7 @@ def _square_route_from_quarter():
     """
     m = _DBL_MAX
     square = [(0.0, 0.0), (m, 0.0), (m, m), (0.0, m)]
-    return orthowatch.solve(square, visibility="axis", start=(m / 4, 0.0), orientation="x")
+    return paper_solve(square, visibility="axis", start=(m / 4, 0.0), orientation="x")
 
 
 def test_length_beyond_dbl_max_is_infinite():

@@ -189,7 +189,8 @@ def test_max_steps_replaces_the_step_limit_of_the_exact_programmes():
 def test_max_steps_must_be_a_positive_integer_for_algorithm_optimal(bad):
     Z = [(0, 0), (2, 0), (2, 2), (3, 2), (3, 3), (1, 3), (1, 1), (0, 1)]
     if bad is None:  # a limit for an algorithm that has none
-        with pytest.raises(orthowatch.InvalidArgumentError, match="'optimal' only"):
+        with pytest.raises(orthowatch.InvalidArgumentError,
+                           match=r"'optimal' \(or 'auto'\) only, not 'paper'"):
             orthowatch.solve(Z, algorithm="paper", max_steps=100)
         return
     with pytest.raises(orthowatch.InvalidArgumentError, match="max_steps must be"):
@@ -207,3 +208,46 @@ def test_cli_takes_max_steps(tmp_path):
     bad = subprocess.run(cmd + ["3"], capture_output=True, text=True)
     assert bad.returncode == 2
     assert len(bad.stderr.strip().splitlines()) == 1 and "limit of 3 steps" in bad.stderr
+
+
+@pytest.mark.parametrize("visibility", ["rect", "axis"])
+def test_the_default_runs_optimal_on_monotone_polygons_and_paper_on_path_polygons(visibility):
+    """algorithm="auto" (the default) is "optimal" exactly when the polygon is x- or y-monotone
+    in a frame the orientation allows; Route.algorithm says which ran."""
+    monotone = [orthowatch.generate(slabs=1 + seed % 8, seed=seed) for seed in range(40)]
+    combs = [np.array(P)[:, ::-1] for P in monotone[:10]]  # y-monotone, mostly not x-monotone
+    for P in monotone + combs:
+        for start in (None, tuple(P[0])):
+            got = orthowatch.solve(P, visibility=visibility, start=start)
+            want = orthowatch.solve(P, visibility=visibility, start=start, algorithm="optimal")
+            assert got.algorithm == "optimal"
+            assert (got.points.tolist(), got.orientation) == (want.points.tolist(),
+                                                              want.orientation)
+    paths = [orthowatch.generate(40, kind=kind, seed=seed)
+             for kind in ("snake", "spiral") for seed in range(5)]
+    ran = set()
+    for P in paths:  # snakes are y-monotone, spirals monotone in neither direction
+        got = orthowatch.solve(P, visibility=visibility)
+        try:
+            want = orthowatch.solve(P, visibility=visibility, algorithm="optimal")
+        except orthowatch.NotMonotoneError:
+            want = orthowatch.solve(P, visibility=visibility, algorithm="paper")
+        assert got.algorithm == want.algorithm
+        assert got.points.tolist() == want.points.tolist()
+        ran.add(got.algorithm)
+    assert ran == {"optimal", "paper"}
+    # A pinned frame counts: the comb is y-monotone, not x-monotone.
+    comb = [(0, 0), (3, 0), (3, 1), (1, 1), (1, 2), (3, 2), (3, 3), (0, 3)]
+    assert orthowatch.solve(comb, visibility=visibility, orientation="x").algorithm == "paper"
+    in_y = orthowatch.solve(comb, visibility=visibility)
+    assert (in_y.algorithm, in_y.orientation) == ("optimal", "y")
+
+
+def test_the_default_raises_the_step_limit_error_rather_than_answering_with_paper():
+    Z = [(0, 0), (2, 0), (2, 2), (3, 2), (3, 3), (1, 3), (1, 1), (0, 1)]
+    with pytest.raises(orthowatch.InvalidArgumentError, match="Theorem 7.*limit of 3 steps"):
+        orthowatch.solve(Z, visibility="axis", orientation="x", max_steps=3)
+    route = orthowatch.solve(Z, visibility="axis", algorithm="auto", max_steps=10_000)
+    assert (route.algorithm, route.bends) == ("optimal", 0)
+    with pytest.raises(orthowatch.InvalidArgumentError, match="unknown algorithm"):
+        orthowatch.solve(Z, algorithm="best")

@@ -20,6 +20,7 @@ from orthowatch import reference
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from brute_coverage import covers  # noqa: E402
+from paper_solve import paper_solve  # noqa: E402
 from shapes import NEITHER, PLUS, STAIR, U_POLY, Z_POLY  # noqa: E402
 
 MODELS = ("rect", "axis")
@@ -54,10 +55,10 @@ def test_z_under_axis_is_one_vertical_segment_in_the_y_frame():
     # Swapped, Z has slabs [0,1]x[0,2], [1,2]x[1,2], [2,3]x[1,3]: one group with corridor [1,2],
     # y = M_1 = 2, no trimming under "axis": the segment (0,2)-(3,2), i.e. (2,0)-(2,3) back in
     # the caller's frame. 0 bends beat the x frame's 2 (docs/paper-notes.md note 7).
-    r = orthowatch.solve(Z_POLY, visibility="axis")
+    r = paper_solve(Z_POLY, visibility="axis")
     assert r.orientation == "y"
     assert r.points.tolist() == [[2, 0], [2, 3]] and r.bends == 0 and r.length == 3
-    assert orthowatch.solve(Z_POLY, visibility="axis", orientation="x").bends == 2
+    assert paper_solve(Z_POLY, visibility="axis", orientation="x").bends == 2
     assert covers(Z_POLY, r.points.tolist(), "axis")
 
 
@@ -66,12 +67,12 @@ def test_y_frame_is_the_x_frame_of_the_swapped_polygon(visibility):
     for P in small_polygons():
         for start in [None] + boundary_starts(P):
             try:
-                y = orthowatch.solve(P, visibility=visibility, start=start, orientation="y")
+                y = paper_solve(P, visibility=visibility, start=start, orientation="y")
             except orthowatch.NotPathPolygonError:
                 with pytest.raises(orthowatch.NotPathPolygonError):
-                    orthowatch.solve(swap(P), visibility=visibility, orientation="x")
+                    paper_solve(swap(P), visibility=visibility, orientation="x")
                 continue
-            x = orthowatch.solve(swap(P), visibility=visibility,
+            x = paper_solve(swap(P), visibility=visibility,
                                  start=None if start is None else (start[1], start[0]),
                                  orientation="x")
             assert y.points.tolist() == [list(p) for p in swap(x.points.tolist())]
@@ -86,11 +87,11 @@ def test_auto_keeps_the_better_frame(visibility):
             frames = {}
             for frame in ("x", "y"):
                 try:
-                    frames[frame] = orthowatch.solve(P, visibility=visibility, start=start,
+                    frames[frame] = paper_solve(P, visibility=visibility, start=start,
                                                      orientation=frame)
                 except orthowatch.NotPathPolygonError:
                     pass
-            auto = orthowatch.solve(P, visibility=visibility, start=start)
+            auto = paper_solve(P, visibility=visibility, start=start)
             key = {f: (r.bends, exact_length(r.points.tolist())) for f, r in frames.items()}
             if "x" in frames and _only_x_is_tried(P):
                 best = "x"  # an x-monotone polygon that is not y-monotone: x only (section 8)
@@ -127,17 +128,17 @@ def test_x_monotone_polygon_that_is_a_horizontal_path_only_uses_the_x_frame():
     # O(n log n) on every x-monotone input), so the x frame is the answer.
     P = swap(orthowatch.generate(40, kind="snake", seed=1).tolist())
     assert orthowatch.decompose(swap(P)).is_path
-    auto = orthowatch.solve(P)
+    auto = paper_solve(P)
     assert auto.orientation == "x"
-    assert auto.points.tolist() == orthowatch.solve(P, orientation="x").points.tolist()
-    assert orthowatch.solve(P, orientation="y").orientation == "y"  # but it can be asked for
+    assert auto.points.tolist() == paper_solve(P, orientation="x").points.tolist()
+    assert paper_solve(P, orientation="y").orientation == "y"  # but it can be asked for
 
 
 def test_large_x_monotone_polygon_stays_in_the_x_frame():
     P = orthowatch.generate(10_000, seed=5)
-    auto = orthowatch.solve(P)
+    auto = paper_solve(P)
     assert auto.orientation == "x"
-    assert np.array_equal(auto.points, orthowatch.solve(P, orientation="x").points)
+    assert np.array_equal(auto.points, paper_solve(P, orientation="x").points)
 
 
 def _frames_with_a_reference(P):
@@ -156,7 +157,7 @@ def test_reference_agrees_in_every_frame(visibility):
     for P in small_polygons():
         for start in [None] + boundary_starts(P):
             for frame in _frames_with_a_reference(P):
-                got = orthowatch.solve(P, visibility=visibility, start=start, orientation=frame)
+                got = paper_solve(P, visibility=visibility, start=start, orientation=frame)
                 ref = reference.solve(P, visibility=visibility, start=start, orientation=frame)
                 compared += 1
                 assert got.points.tolist() == [list(p) for p in ref.points], (P, start, frame)
@@ -166,7 +167,7 @@ def test_reference_agrees_in_every_frame(visibility):
 
 def test_large_comb_is_solved_in_the_y_frame():
     comb = orthowatch.generate(100_000, kind="comb", seed=2)
-    r = orthowatch.solve(comb)
+    r = paper_solve(comb)
     assert r.orientation == "y"
     # Under "rect" the spine's column sees every tooth: the y-frame route is one segment.
     assert r.bends <= 1
@@ -176,16 +177,16 @@ def test_large_comb_is_solved_in_the_y_frame():
 
 def test_neither_frame_and_bad_orientation():
     with pytest.raises(orthowatch.NotPathPolygonError):
-        orthowatch.solve(NEITHER)
+        paper_solve(NEITHER)
     with pytest.raises(orthowatch.InvalidArgumentError, match="orientation"):
-        orthowatch.solve(Z_POLY, orientation="z")
+        paper_solve(Z_POLY, orientation="z")
     with pytest.raises(ValueError, match="orientation"):
         reference.solve(Z_POLY, orientation="diagonal")
     for frame in ("auto", "x", "y"):  # malformed input is refused in every frame
         with pytest.raises(ValueError, match="shape"):
             reference.solve(np.zeros((4, 3)), orientation=frame)
         with pytest.raises(orthowatch.InvalidArgumentError, match="shape"):
-            orthowatch.solve(np.zeros((4, 3)), orientation=frame)
+            paper_solve(np.zeros((4, 3)), orientation=frame)
 
 
 @pytest.mark.parametrize("algorithm", ["paper", "optimal"])

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import orthowatch
+from paper_solve import paper_solve
 from sweep import assert_covers
 
 RECTANGLE = [(0, 0), (3, 0), (3, 1), (0, 1)]
@@ -42,7 +42,7 @@ CASES = {
 @pytest.mark.parametrize("visibility", ["rect", "axis"])
 def test_hand_case(name, visibility):
     polygon, expected = CASES[name]
-    route = orthowatch.solve(polygon, visibility=visibility, orientation="x")
+    route = paper_solve(polygon, visibility=visibility, orientation="x")
     assert route.points.tolist() == [list(p) for p in expected[visibility]]
     assert route.bends == max(len(expected[visibility]) - 2, 0)
     assert route.visibility == visibility and route.algorithm == "paper"
@@ -52,7 +52,7 @@ def test_hand_case(name, visibility):
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_hand_case_reversed_orientation(name):
     polygon, expected = CASES[name]
-    route = orthowatch.solve(polygon[::-1], orientation="x")
+    route = paper_solve(polygon[::-1], orientation="x")
     assert route.points.tolist() == [list(p) for p in expected["rect"]]
 
 
@@ -73,6 +73,6 @@ FIXED = [
 
 @pytest.mark.parametrize("start, visibility, expected", FIXED)
 def test_fixed_variant_hand_cases(start, visibility, expected):
-    route = orthowatch.solve(U, visibility=visibility, start=start, orientation="x")
+    route = paper_solve(U, visibility=visibility, start=start, orientation="x")
     assert route.points.tolist() == [list(p) for p in expected]
     assert_covers(np.array(U), route)

@@ -13,6 +13,7 @@ import pytest
 
 import brute_coverage
 import orthowatch
+from paper_solve import paper_solve
 from brute_optimal import optimum
 from polyominoes import random_polyomino, snake, trace, valid_polyomino
 
@@ -27,11 +28,11 @@ def test_snake_hand_case():
     # the cut [2, 3] towards the top corridor, i.e. y = 2, to x = 9; the top run's align at its
     # top y = 3 from x = 9 to 0 (a vertical step from 2 to 3 at x = 9).
     # (orientation="x": the snake is also y-monotone, and this case pins the path method.)
-    axis = orthowatch.solve(SNAKE, visibility="axis", orientation="x")
+    axis = paper_solve(SNAKE, visibility="axis", orientation="x")
     assert axis.points.tolist() == [[0, 1], [10, 1], [10, 2], [9, 2], [9, 3], [0, 3]]
     # "rect": the same legs, the first run's start cut to x = 9 (a one-slab run: a = x_1) and the
     # last run's end cut to x = 9 (b' = max(b, X_k^start) in its mirrored frame).
-    rect = orthowatch.solve(SNAKE, visibility="rect", orientation="x")
+    rect = paper_solve(SNAKE, visibility="rect", orientation="x")
     assert rect.points.tolist() == [[9, 1], [10, 1], [10, 2], [9, 2], [9, 3]]
     for route in (axis, rect):
         assert brute_coverage.covers(SNAKE, route.points.tolist(), route.visibility)
@@ -41,9 +42,9 @@ def test_not_a_path_polygon_is_refused_by_solve():
     e = [(0, 0), (3, 0), (3, 1), (1, 1), (1, 2), (3, 2), (3, 3), (1, 3), (1, 4), (3, 4), (3, 5),
          (0, 5)]
     with pytest.raises(orthowatch.NotPathPolygonError):
-        orthowatch.solve(e, orientation="x")
+        paper_solve(e, orientation="x")
     # The E is y-monotone, so the default orientation="auto" solves it with x and y swapped.
-    route = orthowatch.solve(e)
+    route = paper_solve(e)
     assert route.orientation == "y"
     assert brute_coverage.covers(e, route.points.tolist(), route.visibility)
 
@@ -74,7 +75,7 @@ POLYGONS = path_polygons(500, seed=11)
 def test_path_polygons_cover_and_compare_with_the_optimum(visibility):
     extra_bends, extra_length = Counter(), []
     for ring in POLYGONS:
-        route = orthowatch.solve(ring, visibility=visibility)  # verified by the conftest fixture
+        route = paper_solve(ring, visibility=visibility)  # verified by the conftest fixture
         points = route.points.tolist()
         assert brute_coverage.covers(ring, points, visibility)
         bends, length, _ = optimum(ring, visibility)
@@ -98,7 +99,7 @@ def test_path_polygons_fixed_variant(visibility):
         i = rng.randrange(n)
         a, b = ring[i], ring[(i + 1) % n]
         for start in (a, ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2)):
-            route = orthowatch.solve(ring, visibility=visibility, start=start)
+            route = paper_solve(ring, visibility=visibility, start=start)
             points = route.points.tolist()
             assert points[0] == [float(start[0]), float(start[1])]
             assert brute_coverage.covers(ring, points, visibility)
@@ -108,8 +109,8 @@ def test_path_polygons_fixed_variant(visibility):
 def test_generated_snakes_cover(n):
     vertices = orthowatch.generate(n, kind="snake", seed=n)
     for visibility in ("rect", "axis"):
-        route = orthowatch.solve(vertices, visibility=visibility)  # verified by the fixture
+        route = paper_solve(vertices, visibility=visibility)  # verified by the fixture
         assert orthowatch.verify(vertices, route, visibility=visibility).covers
         start = tuple(vertices[n // 2].tolist())
-        fixed = orthowatch.solve(vertices, visibility=visibility, start=start)
+        fixed = paper_solve(vertices, visibility=visibility, start=start)
         assert fixed.points[0].tolist() == list(start)

@@ -503,7 +503,7 @@ def test_random_against_brute_force():
             stats["not_x_monotone_polygons"] += 1
         try:  # path polygons that are not x-monotone are solved too
             for vis in ("rect", "axis"):
-                r = orthowatch.solve(polygon, visibility=vis)
+                r = orthowatch.solve(polygon, visibility=vis, algorithm="paper")
                 stats["solve_routes"] += 1
                 pts = [(float(x), float(y)) for x, y in r.points]
                 if all(x in inv_x and y in inv_y for x, y in pts):

@@ -23,6 +23,7 @@ inline orthowatch::route solve(const std::vector<double>& xy, orthowatch::visibi
                                std::optional<orthowatch::point> start = {},
                                orthowatch::orientation frame = orthowatch::orientation::x) {
   orthowatch::solve_options o;
+  o.method = orthowatch::algorithm::paper;
   o.model = v;
   o.start = start;
   o.frame = frame;

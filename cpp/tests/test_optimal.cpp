@@ -466,3 +466,35 @@ TEST_CASE("a start off the boundary is refused, and so is a polygon monotone in 
   CHECK_THROWS_AS(optimal(spiral), orthowatch::not_monotone_error);
   CHECK(orthowatch::parse_algorithm("optimal") == orthowatch::algorithm::optimal);
 }
+
+TEST_CASE("the default, automatic, is optimal on monotone polygons and paper on the others") {
+  const auto z = test::flat({{0, 0}, {2, 0}, {2, 2}, {3, 2}, {3, 3}, {1, 3}, {1, 1}, {0, 1}});
+  const orthowatch::solve_options defaults;
+  CHECK(defaults.method == orthowatch::algorithm::automatic);
+  const auto by_default = orthowatch::solve_detailed(z.data(), 8, defaults);
+  CHECK(by_default.method == orthowatch::algorithm::optimal);
+  CHECK(by_default.path.points == optimal(z).path.points);
+  // A spiral is monotone in neither direction, so no theorem applies: the paper's path method.
+  const auto spiral = test::flat({{0, 0}, {5, 0}, {5, 5}, {1, 5}, {1, 2}, {3, 2}, {3, 3},
+                                  {2, 3}, {2, 4}, {4, 4}, {4, 1}, {0, 1}});
+  const auto path = orthowatch::solve_detailed(spiral.data(), 12, defaults);
+  CHECK(path.method == orthowatch::algorithm::paper);
+  CHECK(path.path.points == test::solve(spiral, visibility::rect, {},
+                                        orthowatch::orientation::automatic).points);
+  CHECK(covers(spiral, path.path));
+  // Pinned to the x frame, a y-monotone comb is not x-monotone: paper; "auto" finds the y frame.
+  const auto comb = test::flat({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 2}, {3, 2}, {3, 3}, {0, 3}});
+  orthowatch::solve_options in_x;
+  in_x.frame = orthowatch::orientation::x;
+  CHECK(orthowatch::solve_detailed(comb.data(), 8, in_x).method == orthowatch::algorithm::paper);
+  const auto comb_auto = orthowatch::solve_detailed(comb.data(), 8, defaults);
+  CHECK(comb_auto.method == orthowatch::algorithm::optimal);
+  CHECK(comb_auto.frame == orthowatch::orientation::y);
+  // The choice depends on the shape only: a step-limit error is raised, not answered by paper.
+  orthowatch::solve_options limited;
+  limited.model = visibility::axis;
+  limited.step_limit = 1;
+  CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, limited), orthowatch::invalid_argument_error);
+  CHECK(orthowatch::parse_algorithm("auto") == orthowatch::algorithm::automatic);
+  CHECK(std::string(orthowatch::algorithm_name(orthowatch::algorithm::automatic)) == "auto");
+}

@@ -30,6 +30,7 @@ std::vector<double> swapped(const std::vector<double>& xy) {
 orthowatch::solution solve_detailed(const std::vector<double>& xy, visibility v,
                                     orientation frame) {
   orthowatch::solve_options o;
+  o.method = orthowatch::algorithm::paper;
   o.model = v;
   o.frame = frame;
   return orthowatch::solve_detailed(xy.data(), xy.size() / 2, o);

@@ -2,8 +2,8 @@
 
 >>> import orthowatch
 >>> r = orthowatch.solve([(0, 0), (3, 0), (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)])
->>> r.points.tolist(), r.bends
-([[1.0, 1.0], [2.0, 1.0]], 0)
+>>> r.points.tolist(), r.bends, r.algorithm
+([[1.0, 0.0], [2.0, 0.0]], 0, 'optimal')
 
 Terms (polygon, visibility models "rect" and "axis", route, bends, covers) are defined in
 docs/definitions.md.

@@ -11,7 +11,7 @@ from . import _core
 from ._errors import InvalidArgumentError, InvalidPolygonError, InvalidStartError
 
 VISIBILITY_MODELS = ("rect", "axis")
-ALGORITHMS = ("paper", "heuristic", "optimal")
+ALGORITHMS = ("auto", "paper", "heuristic", "optimal")
 ORIENTATIONS = ("auto", "x", "y")
 
 # Largest magnitude below which every integer is a double; beyond it a coordinate would change.
@@ -32,7 +32,7 @@ class Route:
     bends: int
     length: float
     visibility: str
-    algorithm: str
+    algorithm: str  # the algorithm that found it: "paper", "heuristic" or "optimal" (never "auto")
     orientation: str = "x"  # the frame the route was found in: "x" or "y" (never "auto")
 
     @property
@@ -168,9 +168,9 @@ _MAX_STEP_LIMIT = 2**63 - 1
 def _step_limit(max_steps: Optional[int], algorithm: str) -> Optional[int]:
     if max_steps is None:
         return None
-    if algorithm != "optimal":
+    if algorithm not in ("optimal", "auto"):
         raise InvalidArgumentError(
-            f"max_steps limits algorithm 'optimal' only, not {algorithm!r}")
+            f"max_steps limits algorithm 'optimal' (or 'auto') only, not {algorithm!r}")
     if isinstance(max_steps, bool) or not isinstance(max_steps, (int, np.integer)):
         raise InvalidArgumentError(f"max_steps must be an integer, got {max_steps!r}")
     if not 1 <= int(max_steps) <= _MAX_STEP_LIMIT:
@@ -183,7 +183,7 @@ def solve(
     polygon: PolygonLike,
     *,
     visibility: str = "rect",
-    algorithm: str = "paper",
+    algorithm: str = "auto",
     start: Optional[Sequence[float]] = None,
     orientation: str = "auto",
     max_steps: Optional[int] = None,
@@ -193,11 +193,15 @@ def solve(
     The polygon must be x-monotone or a path polygon (the dual graph of its vertical
     decomposition is a path); docs/paper-algorithm.md gives the method for both.
 
-    ``visibility`` is ``"rect"`` (r-visibility) or ``"axis"``; ``algorithm`` is ``"paper"``,
-    ``"heuristic"`` (the paper's route simplified while an exact coverage test allows; best
-    effort, not optimal, at most 2000 vertices: docs/heuristic.md) or ``"optimal"`` (fewest bends,
-    then least length, over all routes; proved and implemented so far for x- or y-monotone
-    polygons: in O(n) under ``visibility="rect"`` without ``start`` or from a ``start`` that
+    ``visibility`` is ``"rect"`` (r-visibility) or ``"axis"``; ``algorithm`` is ``"auto"``
+    (default: ``"optimal"`` when the polygon is x- or y-monotone in a frame ``orientation``
+    allows, else ``"paper"``, so path polygons keep the paper's route; ``Route.algorithm`` says
+    which ran, and a step-limit error of ``"optimal"`` is raised, not replaced by the paper's
+    route), ``"paper"``, ``"heuristic"`` (the paper's route simplified while an exact coverage
+    test allows; best effort, not optimal, at most 2000 vertices: docs/heuristic.md) or
+    ``"optimal"`` (fewest bends, then least length, over all routes; proved and implemented so
+    far for x- or y-monotone polygons, and NotMonotoneError for others: in O(n) under
+    ``visibility="rect"`` without ``start`` or from a ``start`` that
     sees all of P on one side of it (x <= A with y in the leftmost column's interval, or x >= B
     with y in the rightmost column's: docs/optimal.md, Theorem 3), and under ``"axis"`` from a
     ``start`` on the leftmost or the rightmost wall (Theorem 4); under ``"axis"`` without
@@ -205,10 +209,10 @@ def solve(
     which stop after 2^25 and 2^22 steps, and under ``"rect"`` from any other ``start`` by an
     exact search over every route (Theorem 9), which stops after 2^22 steps; a programme that
     reaches its limit raises InvalidArgumentError);
-    ``max_steps`` (``algorithm="optimal"`` only) replaces the exact programmes' step limits
-    (2^25 for Theorem 7, 2^22 for Theorems 8 and 9): a larger one lets them run longer on
-    larger polygons (time and memory grow about in proportion), a smaller one stops them
-    sooner. The O(n) cases take no steps.
+    ``max_steps`` (``algorithm="optimal"`` or ``"auto"`` only) replaces the exact programmes'
+    step limits (2^25 for Theorem 7, 2^22 for Theorems 8 and 9): a larger one lets them run
+    longer on larger polygons (time and memory grow about in proportion), a smaller one stops
+    them sooner. The O(n) cases take no steps.
     ``start`` (fixed variant) is a point on the boundary of P where the route must begin.
     ``orientation``: ``"x"`` solves the polygon as given (x-monotone, else a path polygon of its
     vertical decomposition); ``"y"`` with x and y swapped (y-monotone, else a path polygon of its
@@ -223,8 +227,8 @@ def solve(
     _check_option("orientation", orientation, ORIENTATIONS)
     step_limit = _step_limit(max_steps, algorithm)
     vertices = as_vertex_array(polygon)
-    points, bends, length, frame = _core.solve(
+    points, bends, length, frame, used = _core.solve(
         vertices, visibility, algorithm, _start_tuple(start), orientation, step_limit
     )
     points.setflags(write=False)
-    return Route(points, int(bends), float(length), visibility, algorithm, frame)
+    return Route(points, int(bends), float(length), visibility, used, frame)

@@ -14,7 +14,7 @@ def solve(
     start: Optional[Tuple[float, float]] = None,
     orientation: str = "auto",
     max_steps: Optional[int] = None,
-) -> Tuple[npt.NDArray[np.float64], int, float, str]: ...
+) -> Tuple[npt.NDArray[np.float64], int, float, str, str]: ...
 def solve_timed(
     vertices: npt.NDArray[np.float64],
     visibility: str,
@@ -22,7 +22,7 @@ def solve_timed(
     start: Optional[Tuple[float, float]] = None,
     orientation: str = "auto",
     max_steps: Optional[int] = None,
-) -> Tuple[npt.NDArray[np.float64], int, float, str, float]: ...
+) -> Tuple[npt.NDArray[np.float64], int, float, str, str, float]: ...
 def covers(
     vertices: npt.NDArray[np.float64], route: npt.NDArray[np.float64], visibility: str
 ) -> bool: ...

@@ -23,8 +23,9 @@ than ``algorithm="optimal"`` (and how many more), how often it has as many bends
 time of ``algorithm="optimal"`` from the lowest vertex of the leftmost wall (a start that sees
 all of P on one side of it: docs/optimal.md, Theorem 3). A second table does the same under
 "axis" from that start (docs/optimal.md, Theorem 4), the paper's route also from it. A third
-does the same under "axis" without a start (Theorem 7, an exact polynomial programme; a size
-whose polygons all exceed its step limit prints that they were refused).
+does the same under "axis" without a start (Theorem 7, an exact polynomial programme, with a
+step limit of 64 steps per vertex, raised from the default 2^25 so that 10^7 vertices are
+measured; a size whose polygons all exceed it prints that they were refused).
 
 ``python -m orthowatch.bench --verify`` prints instead, for n = 10^2 ... 10^5, the time of
 ``orthowatch.verify`` (exact, CGAL) on the paper's route under both models (target: <= 2 s at
@@ -68,8 +69,8 @@ def measure_one(n: int, repeat: int, visibility: str = "rect") -> Dict[str, floa
 
     vertices = np.ascontiguousarray(generate(_even_vertex_count(n), seed=n), dtype=np.float64)
     reps = repeat if n < 10**6 else max(2, repeat // 3)
-    cpp = min(_core.solve_timed(vertices, visibility, "paper")[4] for _ in range(reps))
-    python = _best_of(reps, lambda: solve(vertices, visibility=visibility))
+    cpp = min(_core.solve_timed(vertices, visibility, "paper")[5] for _ in range(reps))
+    python = _best_of(reps, lambda: solve(vertices, visibility=visibility, algorithm="paper"))
     numpy_sum = _best_of(reps * 3, lambda: np.sum(vertices))
     ref = float("nan")
     if n <= REFERENCE_LIMIT:
@@ -112,7 +113,7 @@ def verify_table(sizes: List[int]) -> None:
     for n in sizes:
         vertices = np.ascontiguousarray(generate(_even_vertex_count(n), seed=n), dtype=np.float64)
         for model in ("rect", "axis"):
-            route = solve(vertices, visibility=model)
+            route = solve(vertices, visibility=model, algorithm="paper")
             t0 = time.perf_counter()
             coverage = verify(vertices, route, visibility=model)
             seconds = time.perf_counter() - t0
@@ -142,8 +143,8 @@ def path_table(sizes: List[int], repeat: int) -> None:
                           for _ in range(repeat)]
                 auto_runs = [_core.solve_timed(vertices, model, "paper", None, "auto")
                              for _ in range(repeat)]
-                x_s = min(r[4] for r in x_runs)
-                auto_s = min(r[4] for r in auto_runs)
+                x_s = min(r[5] for r in x_runs)
+                auto_s = min(r[5] for r in auto_runs)
                 print(f"{kind:>7} {len(vertices):>9d} {model:>6} {len(x_runs[0][0]):>10d} "
                       f"{x_s * 1e3:>9.3f} {x_s / len(vertices) * 1e9:>10.1f} "
                       f"{auto_s * 1e3:>9.3f} {auto_runs[0][3]:>10}", flush=True)
@@ -164,8 +165,8 @@ def _wall_vertex(vertices: np.ndarray) -> Tuple[float, float]:
     return float(x_min), float(vertices[vertices[:, 0] == x_min, 1].min())
 
 
-# What _core.solve_timed returns: points, bends, length, frame, seconds.
-_Timed = Tuple[np.ndarray, int, float, str, float]
+# What _core.solve_timed returns: points, bends, length, frame, algorithm, seconds.
+_Timed = Tuple[np.ndarray, int, float, str, str, float]
 
 
 def _numpy_pass(vertices: np.ndarray) -> float:
@@ -184,8 +185,8 @@ class _PaperAgainstOptimum:
         self.t_opt = self.t_paper = self.t_numpy = 0.0
 
     def add(self, optimal: _Timed, paper: _Timed, numpy_s: float) -> None:
-        o_pts, o_bends, _, _, o_s = optimal
-        p_pts, p_bends, _, _, p_s = paper
+        o_pts, o_bends, _, _, _, o_s = optimal
+        p_pts, p_bends, _, _, _, p_s = paper
         self.t_opt += o_s
         self.t_paper += p_s
         self.t_numpy += numpy_s
@@ -241,7 +242,7 @@ def optimal_table(sizes: List[int], count: int) -> None:
                       _core.solve_timed(vertices, "rect", "paper", None, "x"),
                       _numpy_pass(vertices))
             t_wall += _core.solve_timed(vertices, "rect", "optimal", _wall_vertex(vertices),
-                                        "x")[4]
+                                        "x")[5]
         print(f"{tally.row(n, polygons)} {t_wall / polygons * 1e3:>13.3f} {tally.ratio()}",
               flush=True)
 
@@ -269,6 +270,11 @@ def optimal_axis_table(sizes: List[int], count: int) -> None:
         print(f"{tally.row(n, polygons)} {tally.ratio()}", flush=True)
 
 
+# Theorem 7's programme took at most 32 steps per vertex on generated polygons of 10^4 and 10^5
+# vertices (by hand); twice that leaves room.
+_AXIS_FLOAT_STEPS_PER_VERTEX = 64
+
+
 def optimal_axis_float_table(sizes: List[int], count: int) -> None:
     """The paper's route against the optimum under "axis" without a start (docs/optimal.md,
     Theorem 7: an exact programme, polynomial, which stops after a step limit), on generated
@@ -279,7 +285,9 @@ def optimal_axis_float_table(sizes: List[int], count: int) -> None:
 
     print(f"orthowatch.bench --optimal: visibility=axis, no start (Theorem 7); {count} "
           "generate(n) polygons per size (a fifth of that from 10^5 vertices); extra = paper - "
-          "optimum; C++ core time (mean over the polygons solved); optimal/np.sum as above")
+          "optimum; C++ core time (mean over the polygons solved); optimal/np.sum as above; "
+          f"step limit max(2^25, {_AXIS_FLOAT_STEPS_PER_VERTEX} n), so that the time per vertex "
+          "is measured up to 10^7 (the default 2^25 refuses from about 10^6 vertices)")
     print(f"{_TABLE_HEAD} {_RATIO_HEAD}")
     for n in sizes:
         polygons = _polygons_per_size(count, n)
@@ -288,7 +296,8 @@ def optimal_axis_float_table(sizes: List[int], count: int) -> None:
         for seed in range(polygons):
             vertices = np.ascontiguousarray(generate(n - n % 2, seed=seed), np.float64)
             try:
-                optimal = _core.solve_timed(vertices, "axis", "optimal", None, "x")
+                optimal = _core.solve_timed(vertices, "axis", "optimal", None, "x",
+                                            max(2**25, _AXIS_FLOAT_STEPS_PER_VERTEX * n))
             except InvalidArgumentError:  # beyond the programme's step limit
                 refused += 1
                 continue

@@ -1,7 +1,7 @@
 """The ``orthowatch`` command line.
 
-    orthowatch solve FILE [--visibility rect|axis] [--algorithm paper|heuristic|optimal] [--start X Y]
-                     [--orientation auto|x|y] [--max-steps N] [--json]
+    orthowatch solve FILE [--visibility rect|axis] [--algorithm auto|paper|heuristic|optimal]
+                     [--start X Y] [--orientation auto|x|y] [--max-steps N] [--json]
     orthowatch verify POLYGON_FILE ROUTE_FILE [--visibility rect|axis] [--json]
 
 A polygon file is JSON ``{"vertices": [[x, y], ...]}`` or a GeoJSON Polygon / Feature; a route
@@ -42,11 +42,14 @@ def _build_parser() -> argparse.ArgumentParser:
     solve_cmd = commands.add_parser("solve", help="compute a covering route")
     solve_cmd.add_argument("file", help="polygon JSON or GeoJSON file, '-' for stdin")
     solve_cmd.add_argument("--visibility", choices=VISIBILITY_MODELS, default="rect")
-    solve_cmd.add_argument("--algorithm", choices=ALGORITHMS, default="paper")
+    solve_cmd.add_argument("--algorithm", choices=ALGORITHMS, default="auto",
+                           help="auto (default): optimal for x- or y-monotone polygons, "
+                           "else paper")
     solve_cmd.add_argument("--orientation", choices=ORIENTATIONS, default="auto")
     solve_cmd.add_argument("--start", nargs=2, type=float, metavar=("X", "Y"))
     solve_cmd.add_argument("--max-steps", type=int, metavar="N",
-                           help="step limit of algorithm 'optimal''s exact programmes")
+                           help="step limit of algorithm 'optimal''s exact programmes "
+                           "(also when auto picks it)")
     solve_cmd.add_argument("--json", action="store_true", help="print one JSON object")
     verify_cmd = commands.add_parser("verify", help="check exactly whether a route covers")
     verify_cmd.add_argument("polygon_file", help="polygon JSON or GeoJSON file, '-' for stdin")

@@ -16,6 +16,7 @@ int main() {
                                                     {2, 1}, {1, 1}, {1, 3}, {0, 3}};
   orthowatch::solve_options options;
   options.model = orthowatch::visibility::rect;
+  options.method = orthowatch::algorithm::paper;  // the default, auto, would pick optimal
   const orthowatch::route r = orthowatch::solve(floor, options);
 
   std::printf("orthowatch %s: %zu points, %zu bends, length %.17g:", orthowatch::version,

@@ -43,18 +43,28 @@ inline constexpr const char* version = "0.1.0";
 // docs/optimal.md) for x- or y-monotone polygons, in both models, with and without a start
 // point: O(n) under "rect" without a start and from a start that sees all of P on one side of
 // it, and from an end wall under "axis"; otherwise by exact programmes with a step limit.
-enum class algorithm { paper, heuristic, optimal };
+// automatic (the default, "auto"): optimal when the polygon is monotone in a frame that the
+// orientation allows, else paper (path polygons). The choice depends on the polygon's shape
+// only: a step-limit error of optimal is raised, never answered by paper instead.
+enum class algorithm { automatic, paper, heuristic, optimal };
 
 inline const char* algorithm_name(algorithm a) {
-  return a == algorithm::paper ? "paper" : a == algorithm::heuristic ? "heuristic" : "optimal";
+  switch (a) {
+    case algorithm::automatic: return "auto";
+    case algorithm::paper: return "paper";
+    case algorithm::heuristic: return "heuristic";
+    case algorithm::optimal: break;
+  }
+  return "optimal";
 }
 
 inline algorithm parse_algorithm(const std::string& name) {
+  if (name == "auto") return algorithm::automatic;
   if (name == "paper") return algorithm::paper;
   if (name == "heuristic") return algorithm::heuristic;
   if (name == "optimal") return algorithm::optimal;
   throw invalid_argument_error("unknown algorithm '" + name +
-                               "' (expected 'paper', 'heuristic' or 'optimal')");
+                               "' (expected 'auto', 'paper', 'heuristic' or 'optimal')");
 }
 
 // Which frame a polygon is solved in. `x`: as given (x-monotone, else a path polygon of the
@@ -77,19 +87,21 @@ inline orientation parse_orientation(const std::string& name) {
 
 struct solve_options {
   visibility model = visibility::rect;
-  algorithm method = algorithm::paper;
+  algorithm method = algorithm::automatic;
   std::optional<point> start;  // fixed variant: a point on the boundary of P
   orientation frame = orientation::automatic;
-  // algorithm::optimal only: the step limit of the exact programmes (Theorems 7, 8 and 9), after
-  // which they stop with invalid_argument_error; empty for each one's default
+  // algorithm::optimal (and automatic when it picks optimal): the step limit of the exact
+  // programmes (Theorems 7, 8 and 9), after which they stop with invalid_argument_error; empty
+  // for each one's default
   // (axis_staircase_state_limit, axis_start_state_limit, rect_start_state_limit).
   std::optional<std::size_t> step_limit;
 };
 
-// A route and the frame it was found in (never `automatic`).
+// A route, the frame it was found in and the algorithm that found it (neither `automatic`).
 struct solution {
   route path;
   orientation frame = orientation::x;
+  algorithm method = algorithm::paper;
 };
 
 namespace detail {
@@ -293,11 +305,23 @@ inline solution optimal_solution(const double* xy, std::size_t n, const solve_op
 
 // Solves for `n` vertices given as interleaved x, y doubles. The memory is only read.
 inline solution solve_detailed(const double* xy, std::size_t n, const solve_options& options = {}) {
-  if (options.method == algorithm::optimal) return detail::optimal_solution(xy, n, options);
+  if (options.method == algorithm::optimal || options.method == algorithm::automatic) {
+    try {
+      solution found = detail::optimal_solution(xy, n, options);
+      found.method = algorithm::optimal;
+      return found;
+    } catch (const not_monotone_error&) {
+      // No theorem covers a polygon monotone in neither allowed frame: automatic falls back to
+      // the paper's method, which also solves path polygons.
+      if (options.method == algorithm::optimal) throw;
+    }
+  }
   solution found = detail::paper_solution(xy, n, options);
-  if (options.method == algorithm::heuristic)
+  if (options.method == algorithm::heuristic) {
     found.path = simplified_route(ring::from_xy(xy, n), std::move(found.path), options.model,
                                   options.start.has_value());
+    found.method = algorithm::heuristic;
+  }
   return found;
 }
 

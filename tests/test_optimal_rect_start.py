@@ -270,9 +270,10 @@ def test_optimal_rect_from_the_middle_of_the_z_polygon_by_hand():
 
 
 def test_optimal_rect_from_any_start_stops_at_its_state_limit():
-    """About 2 s: a start in the middle of 10^5 vertices needs more than 2^22 steps. Its height
-    is outside the end walls' intervals I_first and I_last, so it is in neither box."""
-    P = orthowatch.generate(100_000, seed=3)
+    """About 6 s: a start in the middle of 3·10^5 vertices needs more than 2^22 steps (A*'s
+    bounds let 10^5 vertices finish from most such starts). Its height is outside the end
+    walls' intervals I_first and I_last, so it is in neither box."""
+    P = orthowatch.generate(300_000, seed=3)
     x = P[:, 0]
     walls = [P[x == end, 1] for end in (x.min(), x.max())]
     middle = [tuple(map(float, p)) for p in P[len(P) // 2:]

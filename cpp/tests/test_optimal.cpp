@@ -2,7 +2,8 @@
 // docs/optimal.md, Corollary 1; random chains against the plain programme over every height,
 // without a start and from the end walls (Theorem 3); "axis" from the end walls (Theorem 4),
 // without a start (Theorem 7) and from other starts (Theorem 8); "rect" from starts in neither of
-// Theorem 3's boxes (Theorem 9); coverage checked with covers.hpp; the refused inputs.
+// Theorem 3's boxes (Theorem 9); the consistency of their A* bounds (Lemma 15); the default
+// algorithm; coverage checked with covers.hpp; the refused inputs.
 //
 // The chain programme asserts Theorem 2's claims (ii) and (iii) as it goes: keep them on here.
 #undef NDEBUG
@@ -497,4 +498,74 @@ TEST_CASE("the default, automatic, is optimal on monotone polygons and paper on 
   CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, limited), orthowatch::invalid_argument_error);
   CHECK(orthowatch::parse_algorithm("auto") == orthowatch::algorithm::automatic);
   CHECK(std::string(orthowatch::algorithm_name(orthowatch::algorithm::automatic)) == "auto");
+}
+
+TEST_CASE("Theorems 8 and 9's A* bounds are consistent: no move lowers them more than it costs") {
+  // rest_bounds (detail/grid_search.hpp, docs/optimal.md Lemma 15) on random slab lists: at
+  // every state of random pairs of ends, for every move the search makes, bound(u) <= cost(u ->
+  // w) + bound(w) in (bends, length) order, and both are 0 once both ends are reached.
+  std::mt19937 rng(15);
+  long moves = 0, tight = 0;
+  for (int round = 0; round < 200; ++round) {
+    orthowatch::slabs s;
+    const int k = 1 + static_cast<int>(rng() % 10);
+    s.x.push_back(0);
+    for (int t = 0; t < k; ++t) {
+      s.x.push_back(s.x.back() + 1 + static_cast<double>(rng() % 3));
+      double lo, hi;
+      do {  // neighbours overlap in more than a point
+        lo = static_cast<double>(rng() % 7);
+        hi = lo + 1 + static_cast<double>(rng() % 6);
+      } while (t > 0 && !(lo < s.hi.back() && hi > s.lo.back()));
+      s.lo.push_back(lo);
+      s.hi.push_back(hi);
+    }
+    const point start{s.x[rng() % s.x.size()] + 0.5 * (rng() % 2), s.lo[0]};
+    const orthowatch::detail::start_grid g(s, start);
+    const orthowatch::detail::rest_bounds rest(g);
+    const std::size_t n = g.x.size();
+    for (int pair = 0; pair < 6; ++pair) {
+      std::size_t ia = rng() % n, ib = rng() % n;
+      if (ia > ib) std::swap(ia, ib);
+      const auto tables = rest.tables_for(ia, ib);
+      auto bound = [&](std::size_t i, std::size_t v, unsigned d, unsigned f) {
+        double length = 0;
+        REQUIRE(rest.length(length, i, v, f, ia, ib, tables));
+        return std::make_pair(rest.bends(i, v, d, f, ia, ib), length);
+      };
+      for (std::size_t i = ia; i <= ib; ++i)
+        for (std::size_t v = g.cut_lo[i]; v <= g.cut_hi[i]; ++v)
+          for (unsigned d = 0; d < 4; ++d)
+            for (unsigned f = 0; f < 4; ++f) {
+              if ((i == ia && !(f & 1u)) || (i == ib && !(f & 2u))) continue;
+              const auto here = bound(i, v, d, f);
+              if (f == 3) CHECK(here == std::make_pair(0, 0.0));
+              for (unsigned dir = 0; dir < 4; ++dir) {
+                std::size_t j = i, w = v;
+                if (dir == 0 && (i == ib || v < g.run_lo[i] || v > g.run_hi[i])) continue;
+                if (dir == 1 && (i == ia || v < g.run_lo[i - 1] || v > g.run_hi[i - 1]))
+                  continue;
+                if (dir == 2 && v == g.cut_hi[i]) continue;
+                if (dir == 3 && v == g.cut_lo[i]) continue;
+                if (dir == 0) ++j;
+                if (dir == 1) --j;
+                if (dir == 2) ++w;
+                if (dir == 3) --w;
+                const unsigned reached = f | (j == ia ? 1u : 0u) | (j == ib ? 2u : 0u);
+                const auto there = bound(j, w, dir, reached);
+                const int bends = dir == d ? 0 : 1;
+                const double length = dir < 2 ? std::abs(g.x[j] - g.x[i])
+                                              : std::abs(g.y[w] - g.y[v]);
+                ++moves;
+                REQUIRE(here.first <= bends + there.first);
+                if (here.first == bends + there.first) {
+                  REQUIRE(here.second <= length + there.second);
+                  tight += here.second == length + there.second && here.second > 0;
+                }
+              }
+            }
+    }
+  }
+  CHECK(moves > 100000);
+  CHECK(tight > 1000);  // the bounds are not trivially loose
 }

@@ -39,19 +39,24 @@ def test_bench_optimal_counts_add_up():
          "--count", "6"],
         check=True, capture_output=True, text=True,
     ).stdout.splitlines()
-    # Three tables of the same columns, each two title lines and a row per size: "rect" without
-    # a start, "axis" from the leftmost wall, "axis" without a start (Theorem 7).
+    # Five tables of the same columns, each two title lines and a row per size: "rect" without
+    # a start, "axis" from the leftmost wall, "axis" without a start (Theorem 7), and both
+    # models from a start in neither box (Theorems 9 and 8; only the polygons that have such a
+    # start count).
     rect_rows = [line.split() for line in out[2:4]]
     axis_rows = [line.split() for line in out[6:8]]
     float_rows = [line.split() for line in out[10:12]]
-    assert "visibility=axis" in out[4] and "Theorem 7" in out[8] and len(out) == 12
-    for rows in (rect_rows, axis_rows, float_rows):
-        assert [int(r[0]) for r in rows] == [100, 1000]
+    search_rows = [line.split() for line in out[14:16] + out[18:20]]
+    assert "visibility=axis" in out[4] and "Theorem 7" in out[8] and len(out) == 20
+    assert "Theorem 9" in out[12] and "Theorem 8" in out[16]
+    for rows in (rect_rows, axis_rows, float_rows, search_rows):
+        assert [int(r[0]) for r in rows] in ([100, 1000], [100, 1000, 100, 1000])
         for row in rows:
             more, of = int(row[1]), int(row[3])
             by = [int(v) for v in row[4].split("/")]
             longer = int(row[5])
-            assert of == 6 and sum(by) == more and more + longer <= of
+            assert (of == 6 or rows is search_rows and 0 < of <= 6)
+            assert sum(by) == more and more + longer <= of
             assert float(row[10]) > 0 and float(row[11]) > 0  # optimal ms, ns/vertex
             assert float(row[-1]) > 0  # the optimum's time over one np.sum pass
     assert all(float(row[13]) > 0 for row in rect_rows)  # optimal from the wall, ms

@@ -25,7 +25,10 @@ all of P on one side of it: docs/optimal.md, Theorem 3). A second table does the
 "axis" from that start (docs/optimal.md, Theorem 4), the paper's route also from it. A third
 does the same under "axis" without a start (Theorem 7, an exact polynomial programme, with a
 step limit of 64 steps per vertex, raised from the default 2^25 so that 10^7 vertices are
-measured; a size whose polygons all exceed it prints that they were refused).
+measured; a size whose polygons all exceed it prints that they were refused). The last two do
+the same from a start in neither of Theorem 3's boxes (an edge midpoint whose height is outside
+both end walls' ranges), under "rect" (Theorem 9) and "axis" (Theorem 8): exact searches with
+the default step limit, up to 10^5 vertices, the paper's route from the same start.
 
 ``python -m orthowatch.bench --verify`` prints instead, for n = 10^2 ... 10^5, the time of
 ``orthowatch.verify`` (exact, CGAL) on the paper's route under both models (target: <= 2 s at
@@ -41,7 +44,7 @@ import subprocess
 import sys
 import time
 from fractions import Fraction
-from typing import Callable, Dict, List, Tuple
+from typing import Callable, Dict, List, Optional, Tuple
 
 import numpy as np
 
@@ -311,6 +314,69 @@ def optimal_axis_float_table(sizes: List[int], count: int) -> None:
         print(f"{tally.row(n, polygons - refused)} {tally.ratio()}{note}", flush=True)
 
 
+# The exact searches from a start in neither of Theorem 3's boxes are A* over every route
+# (Theorems 8 and 9) with step limits; their tables stop at 10^5 vertices.
+SEARCH_SIZE_LIMIT = 100_000
+
+
+def _start_off_the_boxes(vertices: np.ndarray) -> Optional[Tuple[float, float]]:
+    """The midpoint of the first edge from the middle vertex on whose height lies outside both
+    end walls' ranges (so the start is off the walls and in neither of Theorem 3's boxes), or
+    None."""
+    x = vertices[:, 0]
+    walls = [vertices[x == end, 1] for end in (x.min(), x.max())]
+    n = len(vertices)
+    for k in range(n):
+        i = (n // 2 + k) % n
+        p, q = vertices[i], vertices[(i + 1) % n]
+        mid = (p + q) / 2
+        if mid[0] in (x.min(), x.max()):
+            continue
+        if all(not ys.min() <= mid[1] <= ys.max() for ys in walls):
+            return float(mid[0]), float(mid[1])
+    return None
+
+
+def optimal_search_table(sizes: List[int], count: int, visibility: str) -> None:
+    """The paper's route against the optimum from a start in neither box (docs/optimal.md,
+    Theorem 9 under "rect", Theorem 8 under "axis": exact searches, A* with Lemma 15's bounds,
+    which stop after a step limit), both from that start, on generated polygons."""
+    from . import _core
+    from ._errors import InvalidArgumentError
+    from ._generate import generate
+
+    theorem = "Theorem 9" if visibility == "rect" else "Theorem 8"
+    print(f"orthowatch.bench --optimal: visibility={visibility}, start = an edge midpoint whose "
+          f"height is outside both end walls' ranges, in neither box ({theorem}, an exact search "
+          f"with the default step limit); {count} generate(n) polygons per size (a fifth of that "
+          f"from 10^5 vertices) up to {SEARCH_SIZE_LIMIT} vertices; the paper's route from the "
+          "same start; C++ core time (mean over the polygons solved); optimal/np.sum as above")
+    print(f"{_TABLE_HEAD} {_RATIO_HEAD}")
+    for n in [n for n in sizes if n <= SEARCH_SIZE_LIMIT]:
+        polygons = _polygons_per_size(count, n)
+        tally = _PaperAgainstOptimum()
+        refused = solved = 0
+        for seed in range(polygons):
+            vertices = np.ascontiguousarray(generate(n - n % 2, seed=seed), np.float64)
+            start = _start_off_the_boxes(vertices)
+            if start is None:
+                continue
+            try:
+                optimal = _core.solve_timed(vertices, visibility, "optimal", start, "x")
+            except InvalidArgumentError:  # beyond the search's step limit
+                refused += 1
+                continue
+            solved += 1
+            tally.add(optimal, _core.solve_timed(vertices, visibility, "paper", start, "x"),
+                      _numpy_pass(vertices))
+        if solved == 0:
+            print(f"{n:>8d} none of {polygons} solved: {refused} beyond the step limit",
+                  flush=True)
+            continue
+        note = f" ({refused} refused)" if refused else ""
+        print(f"{tally.row(n, solved)} {tally.ratio()}{note}", flush=True)
+
+
 def main(argv: List[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m orthowatch.bench")
     parser.add_argument("--sizes", type=int, nargs="+", default=None)
@@ -327,6 +393,8 @@ def main(argv: List[str] | None = None) -> int:
         optimal_table(args.sizes or OPTIMAL_SIZES, args.count)
         optimal_axis_table(args.sizes or OPTIMAL_SIZES, args.count)
         optimal_axis_float_table(args.sizes or OPTIMAL_SIZES, args.count)
+        for visibility in ("rect", "axis"):
+            optimal_search_table(args.sizes or OPTIMAL_SIZES, args.count, visibility)
         return 0
     if args.verify:
         verify_table(args.sizes or VERIFY_SIZES)

@@ -15,20 +15,30 @@ option(ORTHOWATCH_WITH_CGAL "Build the CGAL-based exact verifier (GPL-3.0-or-lat
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-# --- the header-only core (permissive licence, no dependencies) -----------------------------
+# --- the version: project(VERSION) above is its one source -----------------------------------
+# orthowatch/version.hpp is generated from it; the Python package and the CLI read it from the
+# compiled core, and pyproject.toml reads it from this file.
+set(_ow_generated_include ${CMAKE_CURRENT_BINARY_DIR}/generated/include)
+configure_file(cmake/version.hpp.in ${_ow_generated_include}/orthowatch/version.hpp @ONLY)
+
+# --- the header-only core (MIT, no dependencies): cpp/include --------------------------------
 add_library(orthowatch INTERFACE)
 add_library(orthowatch::orthowatch ALIAS orthowatch)
 target_include_directories(orthowatch INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
+  $<BUILD_INTERFACE:${_ow_generated_include}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(orthowatch INTERFACE cxx_std_17)
 
-# --- the exact verifier (links CGAL, GPL-3.0-or-later) -----------------------------------------
+# --- the exact verifier (links CGAL, GPL-3.0-or-later): its own include root, cpp/verify/include
 if(ORTHOWATCH_WITH_CGAL)
   find_package(CGAL REQUIRED)
   add_library(orthowatch_verify INTERFACE)
   add_library(orthowatch::verify ALIAS orthowatch_verify)
   set_target_properties(orthowatch_verify PROPERTIES EXPORT_NAME verify)
+  target_include_directories(orthowatch_verify INTERFACE
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/verify/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(orthowatch_verify INTERFACE orthowatch::orthowatch CGAL::CGAL)
 endif()
 
@@ -51,11 +61,15 @@ endif()
 # --- install + export so that find_package(orthowatch) works --------------------------------
 if(NOT SKBUILD)
   install(TARGETS orthowatch EXPORT orthowatchTargets)
-  install(DIRECTORY cpp/include/orthowatch DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  # The MIT headers only; verify.hpp (GPL) comes with orthowatch::verify below.
+  install(DIRECTORY cpp/include/orthowatch ${_ow_generated_include}/orthowatch
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(EXPORT orthowatchTargets NAMESPACE orthowatch::
           DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orthowatch)
   if(ORTHOWATCH_WITH_CGAL)
     install(TARGETS orthowatch_verify EXPORT orthowatchVerifyTargets)
+    install(FILES cpp/verify/include/orthowatch/verify.hpp
+            DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/orthowatch)
     install(EXPORT orthowatchVerifyTargets NAMESPACE orthowatch::
             DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orthowatch)
   endif()

@@ -6,8 +6,9 @@
 #include <pybind11/pybind11.h>
 
 #include <exception>
+#include <string>
 
-#include <orthowatch/errors.hpp>
+#include <orthowatch/core/errors.hpp>
 
 namespace orthowatch_bindings {
 
@@ -19,6 +20,15 @@ inline void raise_python(const char* name, const char* message, py::dict attribu
   py::object exc = cls(message);
   for (auto item : attributes) py::setattr(exc, item.first, item.second);
   PyErr_SetObject(cls.ptr(), exc.ptr());
+}
+
+// The (n, 2) shape check of every vertex or point array the bindings take: its rows, as a
+// pointer to n interleaved x, y doubles.
+template <class Array>
+const double* interleaved_xy(const Array& a, const char* what) {
+  if (a.ndim() != 2 || a.shape(1) != 2)
+    throw orthowatch::invalid_argument_error(std::string(what) + " must be an (n, 2) array");
+  return a.data();
 }
 
 inline void translate_errors(std::exception_ptr p) {
@@ -48,6 +58,5 @@ inline void translate_errors(std::exception_ptr p) {
     raise_python("OrthowatchError", e.what());
   }
 }
-
 
 }  // namespace orthowatch_bindings

@@ -23,11 +23,7 @@ namespace {
 
 using coordinate_array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-const double* checked_xy(const coordinate_array& a, const char* what) {
-  if (a.ndim() != 2 || a.shape(1) != 2)
-    throw orthowatch::invalid_argument_error(std::string(what) + " must be an (n, 2) array");
-  return a.data();
-}
+using orthowatch_bindings::interleaved_xy;
 
 #ifdef ORTHOWATCH_NO_CGAL
 
@@ -64,8 +60,8 @@ py::array_t<double> ring_array(const orthowatch::cgal::polygon& poly) {
 // Returns (covers, [[outer, hole, ...], ...], area as "p/q", witness as ("p/q", "p/q") or None).
 py::tuple verify(const coordinate_array& polygon, const coordinate_array& route,
                  const std::string& visibility, std::size_t cells_per_strip) {
-  const double* pxy = checked_xy(polygon, "polygon vertices");
-  const double* rxy = checked_xy(route, "route points");
+  const double* pxy = interleaved_xy(polygon, "polygon vertices");
+  const double* rxy = interleaved_xy(route, "route points");
   const auto n = static_cast<std::size_t>(polygon.shape(0));
   const auto k = static_cast<std::size_t>(route.shape(0));
   const orthowatch::visibility model = orthowatch::parse_visibility(visibility);
@@ -93,7 +89,7 @@ py::tuple verify(const coordinate_array& polygon, const coordinate_array& route,
 }
 
 std::vector<orthowatch::cgal::point> cgal_points(const coordinate_array& a) {
-  const double* xy = checked_xy(a, "vertices");
+  const double* xy = interleaved_xy(a, "vertices");
   std::vector<orthowatch::cgal::point> pts;
   for (py::ssize_t i = 0; i < a.shape(0); ++i) pts.emplace_back(xy[2 * i], xy[2 * i + 1]);
   return pts;

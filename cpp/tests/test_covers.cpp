@@ -2,7 +2,7 @@
 // docs/optimal.md Lemma 1 (rect) and the definitions (axis).
 #include <doctest/doctest.h>
 
-#include <orthowatch/covers.hpp>
+#include <orthowatch/coverage/covers.hpp>
 
 #include "helpers.hpp"
 

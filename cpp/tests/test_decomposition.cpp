@@ -1,7 +1,7 @@
 // Vertical decomposition of simple orthogonal polygons (orthowatch/decomposition.hpp).
 #include <doctest/doctest.h>
 
-#include <orthowatch/decomposition.hpp>
+#include <orthowatch/decompose/vertical.hpp>
 
 #include "helpers.hpp"
 

@@ -1,7 +1,7 @@
 // algorithm::heuristic (orthowatch/heuristic.hpp): never worse than the paper, still covering.
 #include <doctest/doctest.h>
 
-#include <orthowatch/covers.hpp>
+#include <orthowatch/coverage/covers.hpp>
 
 #include "helpers.hpp"
 
@@ -46,6 +46,6 @@ TEST_CASE("the size limit is an invalid_argument_error") {
   big.insert(big.end(), {0, 0, 1002, 0});
   for (int i = 1001; i >= 1; --i) big.insert(big.end(), {double(i + 1), double(i + 1), double(i), double(i + 1)});
   big.insert(big.end(), {1, 1, 0, 1});
-  CHECK(big.size() / 2 > orthowatch::heuristic_vertex_limit);
+  CHECK(big.size() / 2 > orthowatch::heuristic::max_vertices);
   CHECK_THROWS_AS(heuristic(big, visibility::rect), orthowatch::invalid_argument_error);
 }

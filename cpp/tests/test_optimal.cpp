@@ -13,7 +13,7 @@
 #include <random>
 #include <utility>
 
-#include <orthowatch/covers.hpp>
+#include <orthowatch/coverage/covers.hpp>
 
 #include "helpers.hpp"
 
@@ -53,18 +53,18 @@ orthowatch::solve_options optimal_axis_in_x() {
 TEST_CASE("Z: A = 2 >= B = 1, so one vertical segment from I_first = [0, 1] to I_last = [2, 3]") {
   const auto z = test::flat({{0, 0}, {2, 0}, {2, 2}, {3, 2}, {3, 3}, {1, 3}, {1, 1}, {0, 1}});
   const auto s = optimal(z);
-  CHECK(s.path.bends() == 0);
-  CHECK(s.path.length() == 1.0);  // the gap between the two intervals
+  CHECK(s.found.bends() == 0);
+  CHECK(s.found.length() == 1.0);  // the gap between the two intervals
   CHECK(s.frame == orthowatch::orientation::x);
-  CHECK(covers(z, s.path));
+  CHECK(covers(z, s.found));
 }
 
 TEST_CASE("three slabs [0,1]x[0,2], [1,2]x[0,4], [2,3]x[2.5,4]: a vertical of length 1/2") {
   const auto p = test::flat({{0, 0}, {2, 0}, {2, 2.5}, {3, 2.5}, {3, 4}, {1, 4}, {1, 2}, {0, 2}});
   const auto s = optimal(p);
-  CHECK(s.path.bends() == 0);
-  CHECK(s.path.length() == 0.5);
-  CHECK(covers(p, s.path));
+  CHECK(s.found.bends() == 0);
+  CHECK(s.found.length() == 0.5);
+  CHECK(covers(p, s.found));
 }
 
 TEST_CASE("plus and staircase: the end intervals overlap where A >= B, so one point") {
@@ -74,18 +74,18 @@ TEST_CASE("plus and staircase: the end intervals overlap where A >= B, so one po
                                   {2, 3}, {2, 2}, {1, 2}, {1, 1}, {0, 1}});
   for (const auto* p : {&plus, &stairs}) {
     const auto s = optimal(*p);
-    CHECK(s.path.points.size() == 1);
-    CHECK(covers(*p, s.path));
+    CHECK(s.found.points.size() == 1);
+    CHECK(covers(*p, s.found));
   }
 }
 
 TEST_CASE("U: A = 1 < B = 2, one horizontal across the bottom") {
   const auto u = test::flat({{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}});
   const auto s = optimal(u);
-  CHECK(s.path.bends() == 0);
-  CHECK(s.path.length() == 1.0);
-  CHECK(covers(u, s.path));
-  CHECK(s.path.bends() <= test::solve(u, visibility::rect).bends());
+  CHECK(s.found.bends() == 0);
+  CHECK(s.found.length() == 1.0);
+  CHECK(covers(u, s.found));
+  CHECK(s.found.bends() <= test::solve(u, visibility::rect).bends());
 }
 
 TEST_CASE("a long corridor between two funnels needs bends: the programme picks the fewest") {
@@ -97,10 +97,10 @@ TEST_CASE("a long corridor between two funnels needs bends: the programme picks 
   const auto p = test::flat({{0, 0}, {2, 0}, {2, 2}, {4, 2}, {4, 4}, {5, 4}, {5, 5}, {3, 5},
                              {3, 3}, {1, 3}, {1, 1}, {0, 1}});
   const auto s = optimal(p);
-  CHECK(s.path.bends() == 2);
-  CHECK(s.path.length() == 4.0);
-  CHECK(covers(p, s.path));
-  CHECK(s.path.bends() <= test::solve(p, visibility::rect).bends());
+  CHECK(s.found.bends() == 2);
+  CHECK(s.found.length() == 4.0);
+  CHECK(covers(p, s.found));
+  CHECK(s.found.bends() <= test::solve(p, visibility::rect).bends());
 }
 
 namespace {
@@ -215,10 +215,10 @@ TEST_CASE("random chains: the chain programme equals the plain programme over ev
     const auto p = polygon_of(cols);
     const auto s = optimal(p, orthowatch::orientation::x);
     const cost want = plain_optimum(cols);
-    REQUIRE(long(s.path.bends()) == want.first);
-    REQUIRE(s.path.length() == double(want.second));
-    REQUIRE(covers(p, s.path));
-    ++bends_seen[std::min<std::size_t>(s.path.bends(), 7)];
+    REQUIRE(long(s.found.bends()) == want.first);
+    REQUIRE(s.found.length() == double(want.second));
+    REQUIRE(covers(p, s.found));
+    ++bends_seen[std::min<std::size_t>(s.found.bends(), 7)];
   }
   int kinds = 0;
   for (int n : bends_seen) kinds += n > 0;
@@ -272,9 +272,9 @@ TEST_CASE("a y-monotone polygon that is not x-monotone is solved in the y frame"
   const auto c = test::flat({{0, 0}, {0, 3}, {3, 3}, {3, 2}, {1, 2}, {1, 1}, {3, 1}, {3, 0}});
   const auto s = optimal(c);
   CHECK(s.frame == orthowatch::orientation::y);
-  CHECK(s.path.bends() == 0);
-  CHECK(s.path.length() == 1.0);
-  CHECK(covers(c, s.path));
+  CHECK(s.found.bends() == 0);
+  CHECK(s.found.length() == 1.0);
+  CHECK(covers(c, s.found));
   CHECK_THROWS_AS(optimal(c, orthowatch::orientation::x), orthowatch::not_monotone_error);
 }
 
@@ -351,8 +351,8 @@ TEST_CASE("Theorem 8: \"axis\" from a start on neither end wall, and its state l
   CHECK(axis_covers(z, u_turn));
   const auto ring = orthowatch::ring::from_xy(z.data(), 8);
   const orthowatch::slabs s = orthowatch::decompose_x_monotone(ring);
-  CHECK(orthowatch::optimal_route_axis_from_anywhere(s, {1, 1.5}, 1000).points == u_turn.points);
-  CHECK_THROWS_AS(orthowatch::optimal_route_axis_from_anywhere(s, {1, 1.5}, 5),
+  CHECK(orthowatch::optimal::axis_start_anywhere(s, {1, 1.5}, 1000).points == u_turn.points);
+  CHECK_THROWS_AS(orthowatch::optimal::axis_start_anywhere(s, {1, 1.5}, 5),
                   orthowatch::invalid_argument_error);
   // A start inside P, off its boundary, is refused.
   o.start = point{0.5, 0.5};
@@ -383,8 +383,8 @@ TEST_CASE("Theorem 7: \"axis\" without a start, and its state limit") {
   // The programme gives up with invalid_argument_error once it has settled its limit of states.
   const auto ring = orthowatch::ring::from_xy(c4.data(), 24);
   const orthowatch::slabs s = orthowatch::decompose_x_monotone(ring);
-  CHECK(orthowatch::optimal_route_axis(s, 1000).points == split.points);
-  CHECK_THROWS_AS(orthowatch::optimal_route_axis(s, 5), orthowatch::invalid_argument_error);
+  CHECK(orthowatch::optimal::axis_without_start(s, 1000).points == split.points);
+  CHECK_THROWS_AS(orthowatch::optimal::axis_without_start(s, 5), orthowatch::invalid_argument_error);
 }
 
 TEST_CASE("Theorem 9: \"rect\" from a start in neither box, and its state limit") {
@@ -404,14 +404,14 @@ TEST_CASE("Theorem 9: \"rect\" from a start in neither box, and its state limit"
   CHECK(covers(z, u_turn));
   const orthowatch::slabs s =
       orthowatch::decompose_x_monotone(orthowatch::ring::from_xy(z.data(), 8));
-  CHECK(orthowatch::optimal_route_rect_from_anywhere(s, {1, 1.5}, 1000).points == u_turn.points);
-  CHECK_THROWS_AS(orthowatch::optimal_route_rect_from_anywhere(s, {1, 1.5}, 5),
+  CHECK(orthowatch::optimal::rect_start_anywhere(s, {1, 1.5}, 1000).points == u_turn.points);
+  CHECK_THROWS_AS(orthowatch::optimal::rect_start_anywhere(s, {1, 1.5}, 5),
                   orthowatch::invalid_argument_error);
-  o.step_limit = 5;  // the same limit through solve
+  o.max_steps = 5;  // the same limit through solve
   CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, o), orthowatch::invalid_argument_error);
-  o.step_limit = 1000;
+  o.max_steps = 1000;
   CHECK(orthowatch::solve(z.data(), 8, o).points == u_turn.points);
-  o.step_limit.reset();
+  o.max_steps.reset();
   // docs/optimal.md's counterexample to the universal ends: from (4, 0.5) right along y = 0.5 to
   // x = 5, then up to 3, watching the leftmost column through [4, 5] x [1, 2]: 1 bend, 3.5.
   const auto ends = test::flat({{3, 1}, {4, 1}, {4, 0}, {5, 0}, {5, 1}, {6, 1}, {6, 3}, {7, 3},
@@ -474,15 +474,15 @@ TEST_CASE("the default, automatic, is optimal on monotone polygons and paper on 
   CHECK(defaults.method == orthowatch::algorithm::automatic);
   const auto by_default = orthowatch::solve_detailed(z.data(), 8, defaults);
   CHECK(by_default.method == orthowatch::algorithm::optimal);
-  CHECK(by_default.path.points == optimal(z).path.points);
+  CHECK(by_default.found.points == optimal(z).found.points);
   // A spiral is monotone in neither direction, so no theorem applies: the paper's path method.
   const auto spiral = test::flat({{0, 0}, {5, 0}, {5, 5}, {1, 5}, {1, 2}, {3, 2}, {3, 3},
                                   {2, 3}, {2, 4}, {4, 4}, {4, 1}, {0, 1}});
   const auto path = orthowatch::solve_detailed(spiral.data(), 12, defaults);
   CHECK(path.method == orthowatch::algorithm::paper);
-  CHECK(path.path.points == test::solve(spiral, visibility::rect, {},
+  CHECK(path.found.points == test::solve(spiral, visibility::rect, {},
                                         orthowatch::orientation::automatic).points);
-  CHECK(covers(spiral, path.path));
+  CHECK(covers(spiral, path.found));
   // Pinned to the x frame, a y-monotone comb is not x-monotone: paper; "auto" finds the y frame.
   const auto comb = test::flat({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 2}, {3, 2}, {3, 3}, {0, 3}});
   orthowatch::solve_options in_x;
@@ -494,7 +494,7 @@ TEST_CASE("the default, automatic, is optimal on monotone polygons and paper on 
   // The choice depends on the shape only: a step-limit error is raised, not answered by paper.
   orthowatch::solve_options limited;
   limited.model = visibility::axis;
-  limited.step_limit = 1;
+  limited.max_steps = 1;
   CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, limited), orthowatch::invalid_argument_error);
   CHECK(orthowatch::parse_algorithm("auto") == orthowatch::algorithm::automatic);
   CHECK(std::string(orthowatch::algorithm_name(orthowatch::algorithm::automatic)) == "auto");

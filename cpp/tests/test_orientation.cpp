@@ -43,11 +43,11 @@ TEST_CASE("Z under axis: the y frame has 0 bends, the x frame 2; auto keeps y") 
   // segment (0,2)-(3,2), that is (2,0)-(2,3).
   const auto in_y = solve_detailed(z, visibility::axis, orientation::y);
   CHECK(in_y.frame == orientation::y);
-  CHECK(in_y.path.points == test::pts({{2, 0}, {2, 3}}));
+  CHECK(in_y.found.points == test::pts({{2, 0}, {2, 3}}));
   CHECK(test::solve(z, visibility::axis).bends() == 2);
   const auto best = solve_detailed(z, visibility::axis, orientation::automatic);
   CHECK(best.frame == orientation::y);
-  CHECK(best.path.points == in_y.path.points);
+  CHECK(best.found.points == in_y.found.points);
 }
 
 TEST_CASE("the y frame is the x frame of the swapped polygon, swapped back") {
@@ -72,7 +72,7 @@ TEST_CASE("a y-monotone comb is solved with x and y swapped") {
   CHECK_THROWS_AS(test::solve(e, visibility::rect), orthowatch::not_path_polygon_error);
   const auto r = solve_detailed(e, visibility::rect, orientation::automatic);
   CHECK(r.frame == orientation::y);
-  CHECK(r.path.bends() == 0);
+  CHECK(r.found.bends() == 0);
 }
 
 TEST_CASE("neither frame: the x frame's error, extended by the y frame's") {

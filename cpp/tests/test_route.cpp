@@ -6,7 +6,7 @@
 #include "helpers.hpp"
 
 using orthowatch::point;
-using orthowatch::detail::exact_sum;
+using orthowatch::exact_sum;
 using orthowatch::detail::normalised_route;
 
 TEST_CASE("normalisation drops repeats and straight-through points, keeps U-turns") {
@@ -23,9 +23,9 @@ TEST_CASE("exact sums compare exactly where doubles would not") {
   a.add_distance(0, 0.1);
   a.add_distance(0, 0.2);  // exactly 0.1 + 0.2 of the doubles, a little above 0.3
   b.add_distance(0, 0.3);  // the double 0.3, a little below 3/10
-  CHECK(orthowatch::detail::compare(a, b) > 0);
-  CHECK(orthowatch::detail::compare(b, a) < 0);
-  CHECK(orthowatch::detail::compare(a, a) == 0);
+  CHECK(orthowatch::compare(a, b) > 0);
+  CHECK(orthowatch::compare(b, a) < 0);
+  CHECK(orthowatch::compare(a, a) == 0);
   exact_sum big;
   big.add_distance(0, 1e16);
   big.add_distance(1e16, 1e16 + 2);
@@ -33,7 +33,7 @@ TEST_CASE("exact sums compare exactly where doubles would not") {
   exact_sum other;
   other.add_distance(0, 1e16 + 2);
   other.add_distance(0, 1);
-  CHECK(orthowatch::detail::compare(big, other) == 0);
+  CHECK(orthowatch::compare(big, other) == 0);
 }
 
 TEST_CASE("a length beyond the double range is +infinity, not NaN") {

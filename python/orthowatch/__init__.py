@@ -12,7 +12,15 @@ docs/definitions.md.
 from __future__ import annotations
 
 from . import reference
-from ._api import ALGORITHMS, ORIENTATIONS, VISIBILITY_MODELS, Route, as_vertex_array, solve
+from ._api import (
+    ALGORITHMS,
+    ORIENTATIONS,
+    VISIBILITY_MODELS,
+    Route,
+    as_vertex_array,
+    solve,
+    solver_table,
+)
 from ._core import version as _core_version
 from ._errors import (
     InvalidArgumentError,
@@ -27,8 +35,9 @@ from ._decompose import Decomposition, decompose
 from ._generate import generate
 from ._verify_api import Coverage, as_route_array, verify
 
-__version__ = "0.1.0"
-assert __version__ == _core_version, "the compiled core and the Python layer disagree on version"
+# The version's one source is project(orthowatch VERSION ...) in CMakeLists.txt: the compiled
+# core carries it (orthowatch/version.hpp), and the wheel's metadata reads the same line.
+__version__: str = _core_version
 
 __all__ = [
     "ALGORITHMS",
@@ -50,5 +59,6 @@ __all__ = [
     "generate",
     "reference",
     "solve",
+    "solver_table",
     "verify",
 ]

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Dict, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, List, Literal, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -13,6 +13,10 @@ from ._errors import InvalidArgumentError, InvalidPolygonError, InvalidStartErro
 VISIBILITY_MODELS = ("rect", "axis")
 ALGORITHMS = ("auto", "paper", "heuristic", "optimal")
 ORIENTATIONS = ("auto", "x", "y")
+
+Visibility = Literal["rect", "axis"]
+Algorithm = Literal["auto", "paper", "heuristic", "optimal"]
+Orientation = Literal["auto", "x", "y"]
 
 # Largest magnitude below which every integer is a double; beyond it a coordinate would change.
 _EXACT_INT_LIMIT = 2**53
@@ -34,6 +38,8 @@ class Route:
     visibility: str
     algorithm: str  # the algorithm that found it: "paper", "heuristic" or "optimal" (never "auto")
     orientation: str = "x"  # the frame the route was found in: "x" or "y" (never "auto")
+    solver: str = ""  # the row of the solver table that ran, e.g. "optimal::rect_without_start"
+    proven_optimal: bool = False  # fewest bends, then least length, over every covering route
 
     @property
     def __geo_interface__(self) -> Dict[str, Any]:
@@ -46,7 +52,8 @@ class Route:
         return (
             f"Route(bends={self.bends}, length={self.length!r}, points={len(self.points)}, "
             f"visibility={self.visibility!r}, algorithm={self.algorithm!r}, "
-            f"orientation={self.orientation!r})"
+            f"orientation={self.orientation!r}, solver={self.solver!r}, "
+            f"proven_optimal={self.proven_optimal!r})"
         )
 
 
@@ -165,7 +172,7 @@ def _start_tuple(start: Optional[Sequence[float]]) -> Optional[Tuple[float, floa
 _MAX_STEP_LIMIT = 2**63 - 1
 
 
-def _step_limit(max_steps: Optional[int], algorithm: str) -> Optional[int]:
+def _checked_max_steps(max_steps: Optional[int], algorithm: str) -> Optional[int]:
     if max_steps is None:
         return None
     if algorithm not in ("optimal", "auto"):
@@ -179,56 +186,97 @@ def _step_limit(max_steps: Optional[int], algorithm: str) -> Optional[int]:
     return int(max_steps)
 
 
+def solver_table() -> List[Dict[str, Any]]:
+    """The solver table: which function solves which case, what it guarantees and costs.
+
+    One dict per row, in dispatch order (within one algorithm and model the first row that takes
+    the start wins), with the keys ``algorithm``, ``visibility``, ``start`` (``"none"``,
+    ``"end box"``, ``"end wall"``, ``"anywhere"`` or ``"any"``), ``polygon``, ``function``,
+    ``guarantee``, ``cost``, ``max_steps`` (the default step limit, or None) and ``basis`` (the
+    result it rests on, in docs/theory/). ``Route.solver`` names the row that ran.
+
+    Examples
+    --------
+    >>> import orthowatch
+    >>> rows = orthowatch.solver_table()
+    >>> [r["function"] for r in rows if r["algorithm"] == "optimal" and r["visibility"] == "rect"]
+    ['optimal::rect_without_start', 'optimal::rect_start_in_end_box', 'optimal::rect_start_anywhere']
+    """
+    return [dict(row) for row in _core.solver_table()]
+
+
 def solve(
     polygon: PolygonLike,
     *,
-    visibility: str = "rect",
-    algorithm: str = "auto",
+    visibility: Visibility = "rect",
+    algorithm: Algorithm = "auto",
     start: Optional[Sequence[float]] = None,
-    orientation: str = "auto",
+    orientation: Orientation = "auto",
     max_steps: Optional[int] = None,
 ) -> Route:
     """A route that covers the polygon under the chosen visibility model.
 
-    The polygon must be x-monotone or a path polygon (the dual graph of its vertical
-    decomposition is a path); docs/paper-algorithm.md gives the method for both.
+    Which solver runs is the solver table (:func:`solver_table`, docs/reference/solvers.md);
+    ``Route.solver`` names the row and ``Route.proven_optimal`` says what it guarantees.
 
-    ``visibility`` is ``"rect"`` (r-visibility) or ``"axis"``; ``algorithm`` is ``"auto"``
-    (default: ``"optimal"`` when the polygon is x- or y-monotone in a frame ``orientation``
-    allows, else ``"paper"``, so path polygons keep the paper's route; ``Route.algorithm`` says
-    which ran, and a step-limit error of ``"optimal"`` is raised, not replaced by the paper's
-    route), ``"paper"``, ``"heuristic"`` (the paper's route simplified while an exact coverage
-    test allows; best effort, not optimal, at most 2000 vertices: docs/heuristic.md) or
-    ``"optimal"`` (fewest bends, then least length, over all routes; proved and implemented so
-    far for x- or y-monotone polygons, and NotMonotoneError for others: in O(n) under
-    ``visibility="rect"`` without ``start`` or from a ``start`` that
-    sees all of P on one side of it (x <= A with y in the leftmost column's interval, or x >= B
-    with y in the rightmost column's: docs/optimal.md, Theorem 3), and under ``"axis"`` from a
-    ``start`` on the leftmost or the rightmost wall (Theorem 4); under ``"axis"`` without
-    ``start`` and from any other ``start`` by exact polynomial programmes (Theorems 7 and 8),
-    which stop after 2^25 and 2^22 steps, and under ``"rect"`` from any other ``start`` by an
-    exact search over every route (Theorem 9), which stops after 2^22 steps; a programme that
-    reaches its limit raises InvalidArgumentError);
-    ``max_steps`` (``algorithm="optimal"`` or ``"auto"`` only) replaces the exact programmes'
-    step limits (2^25 for Theorem 7, 2^22 for Theorems 8 and 9): a larger one lets them run
-    longer on larger polygons (time and memory grow about in proportion), a smaller one stops
-    them sooner. The O(n) cases take no steps.
-    ``start`` (fixed variant) is a point on the boundary of P where the route must begin.
-    ``orientation``: ``"x"`` solves the polygon as given (x-monotone, else a path polygon of its
-    vertical decomposition); ``"y"`` with x and y swapped (y-monotone, else a path polygon of its
-    horizontal decomposition), the route swapped back; ``"auto"`` (default) every frame that
-    applies, keeping the better route (fewer bends, then shorter; x on a tie).
-    ``Route.orientation`` says which frame won.
-    Raises InvalidPolygonError / NotPathPolygonError (naming the defect and the vertex index),
-    InvalidStartError, or InvalidArgumentError.
+    Parameters
+    ----------
+    polygon : array_like or geometry
+        An (n, 2) array-like of vertices, a shapely Polygon, anything with
+        ``__geo_interface__``, or a GeoJSON-like mapping (Polygon, Feature, ``{"vertices": ...}``).
+        It must be x- or y-monotone or a path polygon (docs/definitions.md). A C-contiguous
+        float64 array reaches the C++ core without a copy.
+    visibility : {"rect", "axis"}
+        The visibility model (docs/definitions.md).
+    algorithm : {"auto", "paper", "heuristic", "optimal"}
+        ``"optimal"``: the fewest bends, then the least length, over every route, for x- or
+        y-monotone polygons (others raise NotMonotoneError). ``"paper"``: the seed paper's method,
+        corrected so that it covers. ``"heuristic"``: the paper's route simplified while an exact
+        coverage test allows (best effort, at most 2000 vertices). ``"auto"`` (default):
+        ``"optimal"`` when the polygon is monotone in a frame ``orientation`` allows, else
+        ``"paper"``. The choice depends on the polygon's shape only: a step-limit error of
+        ``"optimal"`` is raised, never replaced by the paper's route.
+    start : (x, y), optional
+        The fixed variant: a point on the boundary of P where the route must begin.
+    orientation : {"auto", "x", "y"}
+        ``"x"`` solves the polygon as given, ``"y"`` with x and y swapped (the route swapped
+        back), ``"auto"`` every frame that applies; ``Route.orientation`` says which won.
+    max_steps : int, optional
+        The step limit of the exact programmes (the step-limited rows of the solver table;
+        ``algorithm="optimal"`` or ``"auto"`` only). Time and memory grow about in proportion.
+
+    Returns
+    -------
+    Route
+
+    Raises
+    ------
+    InvalidPolygonError
+        The polygon is not a simple orthogonal polygon (``.defect``, ``.vertex``); its kinds
+        NotMonotoneError and NotPathPolygonError say which class it misses.
+    InvalidStartError
+        ``start`` is not on the boundary of P.
+    InvalidArgumentError
+        A bad option, or an exact programme reached its step limit.
+
+    Examples
+    --------
+    >>> import orthowatch
+    >>> u = [(0, 0), (3, 0), (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)]
+    >>> r = orthowatch.solve(u)
+    >>> r.points.tolist(), r.bends, r.length, r.solver, r.proven_optimal
+    ([[1.0, 0.0], [2.0, 0.0]], 0, 1.0, 'optimal::rect_without_start', True)
+    >>> r = orthowatch.solve(u, visibility="axis", start=(0, 0), algorithm="paper")
+    >>> r.points.tolist(), r.algorithm, r.proven_optimal
+    ([[0.0, 0.0], [0.0, 1.0], [3.0, 1.0]], 'paper', False)
     """
     _check_option("visibility", visibility, VISIBILITY_MODELS)
     _check_option("algorithm", algorithm, ALGORITHMS)
     _check_option("orientation", orientation, ORIENTATIONS)
-    step_limit = _step_limit(max_steps, algorithm)
+    steps = _checked_max_steps(max_steps, algorithm)
     vertices = as_vertex_array(polygon)
-    points, bends, length, frame, used = _core.solve(
-        vertices, visibility, algorithm, _start_tuple(start), orientation, step_limit
+    points, bends, length, frame, used, _, solver, proven = _core.solve(
+        vertices, visibility, algorithm, _start_tuple(start), orientation, steps
     )
     points.setflags(write=False)
-    return Route(points, int(bends), float(length), visibility, used, frame)
+    return Route(points, int(bends), float(length), visibility, used, frame, solver, bool(proven))

@@ -1,6 +1,6 @@
 """Type stubs for the compiled module orthowatch._core."""
 
-from typing import List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple
 
 import numpy as np
 import numpy.typing as npt
@@ -14,15 +14,7 @@ def solve(
     start: Optional[Tuple[float, float]] = None,
     orientation: str = "auto",
     max_steps: Optional[int] = None,
-) -> Tuple[npt.NDArray[np.float64], int, float, str, str]: ...
-def solve_timed(
-    vertices: npt.NDArray[np.float64],
-    visibility: str,
-    algorithm: str,
-    start: Optional[Tuple[float, float]] = None,
-    orientation: str = "auto",
-    max_steps: Optional[int] = None,
-) -> Tuple[npt.NDArray[np.float64], int, float, str, str, float]: ...
+) -> Tuple[npt.NDArray[np.float64], int, float, str, str, float, str, bool]: ...
 def covers(
     vertices: npt.NDArray[np.float64], route: npt.NDArray[np.float64], visibility: str
 ) -> bool: ...
@@ -32,3 +24,4 @@ def vertical_decomposition(
 ) -> Tuple[
     npt.NDArray[np.float64], List[List[int]], Optional[List[int]], Optional[Tuple[str, int]]
 ]: ...
+def solver_table() -> List[Dict[str, Any]]: ...

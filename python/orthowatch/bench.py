@@ -72,7 +72,7 @@ def measure_one(n: int, repeat: int, visibility: str = "rect") -> Dict[str, floa
 
     vertices = np.ascontiguousarray(generate(_even_vertex_count(n), seed=n), dtype=np.float64)
     reps = repeat if n < 10**6 else max(2, repeat // 3)
-    cpp = min(_core.solve_timed(vertices, visibility, "paper")[5] for _ in range(reps))
+    cpp = min(_core.solve(vertices, visibility, "paper")[5] for _ in range(reps))
     python = _best_of(reps, lambda: solve(vertices, visibility=visibility, algorithm="paper"))
     numpy_sum = _best_of(reps * 3, lambda: np.sum(vertices))
     ref = float("nan")
@@ -142,9 +142,9 @@ def path_table(sizes: List[int], repeat: int) -> None:
         for n in sizes:
             vertices = np.ascontiguousarray(generate(n - n % step, kind=kind, seed=n), np.float64)
             for model in ("rect", "axis"):
-                x_runs = [_core.solve_timed(vertices, model, "paper", None, "x")
+                x_runs = [_core.solve(vertices, model, "paper", None, "x")
                           for _ in range(repeat)]
-                auto_runs = [_core.solve_timed(vertices, model, "paper", None, "auto")
+                auto_runs = [_core.solve(vertices, model, "paper", None, "auto")
                              for _ in range(repeat)]
                 x_s = min(r[5] for r in x_runs)
                 auto_s = min(r[5] for r in auto_runs)
@@ -168,8 +168,9 @@ def _wall_vertex(vertices: np.ndarray) -> Tuple[float, float]:
     return float(x_min), float(vertices[vertices[:, 0] == x_min, 1].min())
 
 
-# What _core.solve_timed returns: points, bends, length, frame, algorithm, seconds.
-_Timed = Tuple[np.ndarray, int, float, str, str, float]
+# What _core.solve returns: points, bends, length, frame, algorithm, seconds, solver, proven
+# optimal.
+_Timed = Tuple[np.ndarray, int, float, str, str, float, str, bool]
 
 
 def _numpy_pass(vertices: np.ndarray) -> float:
@@ -188,8 +189,8 @@ class _PaperAgainstOptimum:
         self.t_opt = self.t_paper = self.t_numpy = 0.0
 
     def add(self, optimal: _Timed, paper: _Timed, numpy_s: float) -> None:
-        o_pts, o_bends, _, _, _, o_s = optimal
-        p_pts, p_bends, _, _, _, p_s = paper
+        o_pts, o_bends, _, _, _, o_s = optimal[:6]
+        p_pts, p_bends, _, _, _, p_s = paper[:6]
         self.t_opt += o_s
         self.t_paper += p_s
         self.t_numpy += numpy_s
@@ -241,10 +242,10 @@ def optimal_table(sizes: List[int], count: int) -> None:
         t_wall = 0.0
         for seed in range(polygons):
             vertices = np.ascontiguousarray(generate(n - n % 2, seed=seed), np.float64)
-            tally.add(_core.solve_timed(vertices, "rect", "optimal", None, "x"),
-                      _core.solve_timed(vertices, "rect", "paper", None, "x"),
+            tally.add(_core.solve(vertices, "rect", "optimal", None, "x"),
+                      _core.solve(vertices, "rect", "paper", None, "x"),
                       _numpy_pass(vertices))
-            t_wall += _core.solve_timed(vertices, "rect", "optimal", _wall_vertex(vertices),
+            t_wall += _core.solve(vertices, "rect", "optimal", _wall_vertex(vertices),
                                         "x")[5]
         print(f"{tally.row(n, polygons)} {t_wall / polygons * 1e3:>13.3f} {tally.ratio()}",
               flush=True)
@@ -267,8 +268,8 @@ def optimal_axis_table(sizes: List[int], count: int) -> None:
         for seed in range(polygons):
             vertices = np.ascontiguousarray(generate(n - n % 2, seed=seed), np.float64)
             start = _wall_vertex(vertices)
-            tally.add(_core.solve_timed(vertices, "axis", "optimal", start, "x"),
-                      _core.solve_timed(vertices, "axis", "paper", start, "x"),
+            tally.add(_core.solve(vertices, "axis", "optimal", start, "x"),
+                      _core.solve(vertices, "axis", "paper", start, "x"),
                       _numpy_pass(vertices))
         print(f"{tally.row(n, polygons)} {tally.ratio()}", flush=True)
 
@@ -299,12 +300,12 @@ def optimal_axis_float_table(sizes: List[int], count: int) -> None:
         for seed in range(polygons):
             vertices = np.ascontiguousarray(generate(n - n % 2, seed=seed), np.float64)
             try:
-                optimal = _core.solve_timed(vertices, "axis", "optimal", None, "x",
+                optimal = _core.solve(vertices, "axis", "optimal", None, "x",
                                             max(2**25, _AXIS_FLOAT_STEPS_PER_VERTEX * n))
             except InvalidArgumentError:  # beyond the programme's step limit
                 refused += 1
                 continue
-            tally.add(optimal, _core.solve_timed(vertices, "axis", "paper", None, "x"),
+            tally.add(optimal, _core.solve(vertices, "axis", "paper", None, "x"),
                       _numpy_pass(vertices))
         if refused == polygons:
             print(f"{n:>8d} all {polygons} refused: more steps than the programme's limit",
@@ -362,12 +363,12 @@ def optimal_search_table(sizes: List[int], count: int, visibility: str) -> None:
             if start is None:
                 continue
             try:
-                optimal = _core.solve_timed(vertices, visibility, "optimal", start, "x")
+                optimal = _core.solve(vertices, visibility, "optimal", start, "x")
             except InvalidArgumentError:  # beyond the search's step limit
                 refused += 1
                 continue
             solved += 1
-            tally.add(optimal, _core.solve_timed(vertices, visibility, "paper", start, "x"),
+            tally.add(optimal, _core.solve(vertices, visibility, "paper", start, "x"),
                       _numpy_pass(vertices))
         if solved == 0:
             print(f"{n:>8d} none of {polygons} solved: {refused} beyond the step limit",

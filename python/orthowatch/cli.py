@@ -3,6 +3,7 @@
     orthowatch solve FILE [--visibility rect|axis] [--algorithm auto|paper|heuristic|optimal]
                      [--start X Y] [--orientation auto|x|y] [--max-steps N] [--json]
     orthowatch verify POLYGON_FILE ROUTE_FILE [--visibility rect|axis] [--json]
+    orthowatch solvers [--markdown]
 
 A polygon file is JSON ``{"vertices": [[x, y], ...]}`` or a GeoJSON Polygon / Feature; a route
 file is JSON ``{"route": [[x, y], ...]}`` (``solve --json`` output as is) or a GeoJSON
@@ -21,6 +22,7 @@ from typing import Any, Dict, NoReturn, Optional, Sequence
 from . import __version__
 from ._api import ALGORITHMS, ORIENTATIONS, VISIBILITY_MODELS, Route, solve
 from ._errors import OrthowatchError
+from ._solver_docs import solver_table_markdown, solver_table_text
 from ._verify_api import Coverage, verify
 
 EXIT_BAD_INPUT = 2
@@ -56,6 +58,9 @@ def _build_parser() -> argparse.ArgumentParser:
     verify_cmd.add_argument("route_file", help="route JSON or GeoJSON file, '-' for stdin")
     verify_cmd.add_argument("--visibility", choices=VISIBILITY_MODELS, default="rect")
     verify_cmd.add_argument("--json", action="store_true", help="print one JSON object")
+    solvers_cmd = commands.add_parser(
+        "solvers", help="print the solver table: which solver runs for which case")
+    solvers_cmd.add_argument("--markdown", action="store_true", help="as a Markdown table")
     return parser
 
 
@@ -87,6 +92,8 @@ def _route_json(route: Route) -> Dict[str, Any]:
         "visibility": route.visibility,
         "algorithm": route.algorithm,
         "orientation": route.orientation,
+        "solver": route.solver,
+        "proven_optimal": route.proven_optimal,
     }
 
 
@@ -153,17 +160,23 @@ def _run_verify(args: argparse.Namespace) -> None:
     print(json.dumps(_coverage_json(coverage)) if args.json else _coverage_summary(coverage))
 
 
+def _run_solvers(args: argparse.Namespace) -> None:
+    print(solver_table_markdown() if args.markdown else solver_table_text())
+
+
+_COMMANDS = {"solve": _run_solve, "verify": _run_verify, "solvers": _run_solvers}
+
+
 def main(argv: Optional[Sequence[str]] = None) -> int:
     parser = _build_parser()
     try:
         args = parser.parse_args(list(argv) if argv is not None else None)
-        (_run_verify if args.command == "verify" else _run_solve)(args)
+        _COMMANDS[args.command](args)
     except (_InputError, OrthowatchError) as exc:
         message = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         print(f"orthowatch: error: {message}", file=sys.stderr)
         return EXIT_BAD_INPUT
     return 0
-
 
 
 if __name__ == "__main__":  # pragma: no cover

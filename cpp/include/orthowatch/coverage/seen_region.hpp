@@ -1,0 +1,246 @@
+// SPDX-License-Identifier: MIT
+// orthowatch — the region of P seen from a route, as orthogonal polygons (no CGAL here).
+//
+// Derivation (docs/verify.md has it in full). Write V(s) for the points of P seen from a route
+// segment s, and use the vertical decomposition D_v (cells bounded above and below by polygon edges)
+// and the horizontal decomposition D_h (the same with x and y exchanged).
+// - "axis", s horizontal at height y: q is seen iff its vertical chord meets s or its horizontal
+//   chord does. The vertical chords through the points of s are, up to the chords on cut lines
+//   (which have zero area), the cells of D_v that s runs through, clipped to s's x-range; the
+//   horizontal chord through s is a segment. So V(s) = union of those clipped cells, up to a set
+//   of zero area.
+// - "axis", s vertical: the same with D_h.
+// - "rect": for q and s, the point of s nearest to q coordinate-wise (q clamped onto s) gives the
+//   smallest rectangle R(q, p), contained in every other, so V(s) = V_chord(s) ∪ V(a) ∪ V(b) for
+//   the end points a, b of s, where V_chord(s) is the axis region above (q with x inside s's
+//   x-range sees (q.x, y) through a vertical segment) and V(p) for a point p is the union of its
+//   four quadrant staircases: in the north-east quadrant q is seen iff every column between p.x
+//   and q.x is inside P from p.y up to q.y, i.e. q.y <= min of the tops of the D_v cells met by
+//   the ray from p going right just above p.y.
+// The seen region V' built here is contained in the true seen region V and differs from it by a set
+// of zero area only. Since the unseen part of P is relatively open in P (the seen set is closed),
+// it is empty iff it has zero area, so P minus V' with regularised Boolean operations decides
+// coverage exactly.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "../decompose/vertical.hpp"
+#include "../core/errors.hpp"
+#include "../core/polygon.hpp"
+#include "../core/route.hpp"
+
+namespace orthowatch {
+
+// A closed axis-parallel rectangle [x_min, x_max] x [y_min, y_max] of positive area.
+struct rectangle {
+  double x_min, x_max, y_min, y_max;
+};
+
+namespace detail {
+
+inline point transposed(point p) { return {p.y, p.x}; }
+
+// The seen region in one decomposition's frame (for D_h everything is transposed), as rectangles.
+class seen_region_builder {
+ public:
+  seen_region_builder(const vertical_decomposition& d, bool transposed_frame)
+      : d_(d), transposed_(transposed_frame) {}
+
+  // Cells along the horizontal segment from (x1, y) to (x2, y), x1 < x2, starting in `start`;
+  // nothing when the segment leaves P.
+  std::optional<std::vector<std::size_t>> cells_along(std::size_t start, double x2,
+                                                       double y) const {
+    std::vector<std::size_t> run{start};
+    while (d_.cells()[run.back()].x_right < x2) {
+      auto next = d_.neighbour_at(run.back(), true, y, true);
+      if (!next) next = d_.neighbour_at(run.back(), true, y, false);
+      if (!next) return std::nullopt;
+      run.push_back(*next);
+    }
+    return run;
+  }
+
+  // The vertical chords through the points of the segment [x1, x2] x {y} that runs through the
+  // chain of cells `run`: those cells clipped to [x1, x2].
+  void add_chords(const std::vector<std::size_t>& run, double x1, double x2,
+                  std::vector<rectangle>& out) const {
+    for (std::size_t c : run) {
+      const cell& k = d_.cells()[c];
+      emit({std::max(k.x_left, x1), std::min(k.x_right, x2), k.y_bottom, k.y_top}, out);
+    }
+  }
+
+  // The quadrant staircase of p: the cells met by the ray from p (going right or left, just above
+  // or below p.y) in `start`'s direction, each clipped to the running minimum extent: the
+  // rectangles between consecutive cell sides and from p.y to that extent.
+  void add_staircase(point p, std::size_t start, bool rightwards, bool upwards,
+                     std::vector<rectangle>& out) const {
+    double reach = upwards ? d_.cells()[start].y_top : d_.cells()[start].y_bottom;
+    double near = p.x;
+    for (std::optional<std::size_t> c = start; c;
+         c = d_.neighbour_at(*c, rightwards, p.y, upwards)) {
+      const cell& k = d_.cells()[*c];
+      reach = upwards ? std::min(reach, k.y_top) : std::max(reach, k.y_bottom);
+      const double far = rightwards ? k.x_right : k.x_left;
+      emit({std::min(near, far), std::max(near, far), std::min(p.y, reach), std::max(p.y, reach)},
+           out);
+      near = far;
+    }
+  }
+
+ private:
+  void emit(rectangle r, std::vector<rectangle>& out) const {
+    if (!(r.x_min < r.x_max) || !(r.y_min < r.y_max)) return;  // zero area
+    if (transposed_) r = {r.y_min, r.y_max, r.x_min, r.x_max};
+    out.push_back(r);
+  }
+
+  const vertical_decomposition& d_;
+  bool transposed_;
+};
+
+inline ring transposed_ring(const ring& r, std::vector<double>& storage) {
+  storage.resize(2 * r.size());
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    storage[2 * i] = r[i].y;
+    storage[2 * i + 1] = r[i].x;
+  }
+  return ring::from_xy(storage.data(), r.size());
+}
+
+}  // namespace detail
+
+// Computes the seen region V' (see the header comment) of `route` in the simple orthogonal ring
+// `r` under `model`, as a list of rectangles inside P whose union is V'. Throws
+// invalid_route_error when the route is empty, not finite, has a diagonal segment or leaves P.
+class seen_region {
+ public:
+  seen_region(const ring& r, std::vector<point> route, visibility model)
+      : route_(std::move(route)), vertical_(r), horizontal_(transposed(r)) {
+    check_route_shape();
+    build(model);
+  }
+
+  // Rectangles whose union is V'; each lies in P.
+  const std::vector<rectangle>& rectangles() const { return rectangles_; }
+  const vertical_decomposition& vertical() const { return vertical_; }
+
+ private:
+  static vertical_decomposition transposed(const ring& r) {
+    std::vector<double> storage;
+    return vertical_decomposition(detail::transposed_ring(r, storage));
+  }
+
+  void check_route_shape() const {
+    if (route_.empty()) throw invalid_route_error(invalid_route_error::no_point, "route has no points");
+    for (std::size_t i = 0; i < route_.size(); ++i) {
+      if (!std::isfinite(route_[i].x) || !std::isfinite(route_[i].y))
+        throw invalid_route_error(i, "route point " + std::to_string(i) +
+                                         " has a non-finite coordinate");
+      if (i > 0 && route_[i - 1].x != route_[i].x && route_[i - 1].y != route_[i].y)
+        throw invalid_route_error(i, "route segment from point " + std::to_string(i - 1) + " " +
+                                         detail::format_point(route_[i - 1]) + " to point " +
+                                         std::to_string(i) + " " +
+                                         detail::format_point(route_[i]) + " is not axis-parallel");
+    }
+  }
+
+  // One segment or point of the route, in the frame of the decomposition that walks along it.
+  struct piece {
+    std::size_t route_index;  // index of the piece's last route point, for errors
+    point from, to;           // from.x <= to.x, from.y == to.y (in the frame)
+    bool in_horizontal_frame;
+  };
+
+  void build(visibility model) {
+    std::vector<piece> pieces;
+    for (std::size_t i = 0; i + 1 < route_.size(); ++i) {
+      point a = route_[i], b = route_[i + 1];
+      if (a == b) continue;
+      const bool vertical = a.x == b.x;
+      if (vertical) {
+        a = detail::transposed(a);
+        b = detail::transposed(b);
+      }
+      if (b.x < a.x) std::swap(a, b);
+      pieces.push_back({i + 1, a, b, vertical});
+    }
+    // Locate every piece's start (for the chord walk) and every route point's four quadrants.
+    std::vector<vertical_decomposition::query> qv, qh;
+    for (const piece& p : pieces) {
+      auto& q = p.in_horizontal_frame ? qh : qv;
+      q.push_back({p.from.x, p.from.y, true, true});
+      q.push_back({p.from.x, p.from.y, true, false});
+    }
+    for (const point& p : route_)
+      for (bool right : {true, false})
+        for (bool up : {true, false}) qv.push_back({p.x, p.y, right, up});
+    const auto found_v = vertical_.locate(qv), found_h = horizontal_.locate(qh);
+    const detail::seen_region_builder in_v(vertical_, false), in_h(horizontal_, true);
+
+    std::size_t iv = 0, ih = 0;
+    for (const piece& p : pieces) {
+      const auto& found = p.in_horizontal_frame ? found_h : found_v;
+      std::size_t& k = p.in_horizontal_frame ? ih : iv;
+      std::optional<std::size_t> start = found[k] ? found[k] : found[k + 1];
+      k += 2;
+      const auto& builder = p.in_horizontal_frame ? in_h : in_v;
+      std::optional<std::vector<std::size_t>> run;
+      if (start) run = builder.cells_along(*start, p.to.x, p.from.y);
+      if (!run) throw leaves(p.route_index);
+      builder.add_chords(*run, p.from.x, p.to.x, rectangles_);
+    }
+    const auto needed = needed_quadrants();
+    for (std::size_t i = 0; i < route_.size(); ++i) {
+      bool inside = false;
+      for (int quadrant = 0; quadrant < 4; ++quadrant, ++iv) {
+        if (!found_v[iv]) continue;
+        inside = true;
+        if (model == visibility::rect && needed[i][quadrant])
+          in_v.add_staircase(route_[i], *found_v[iv], quadrant < 2, quadrant % 2 == 0,
+                             rectangles_);
+      }
+      if (!inside) throw leaves(i);
+    }
+  }
+
+  // Quadrants (0 NE, 1 SE, 2 NW, 3 SW) whose staircase at route point i adds anything. A quadrant
+  // that contains the direction of a route segment leaving point i is redundant: for q in it, if
+  // q is within the segment's extent the chord region of the segment sees q; beyond, the segment's
+  // far end sees q through a smaller rectangle.
+  std::vector<std::array<bool, 4>> needed_quadrants() const {
+    std::vector<std::array<bool, 4>> needed(route_.size(), {true, true, true, true});
+    auto drop_towards = [&](std::size_t i, point to) {
+      const point p = route_[i];
+      if (to == p) return;
+      auto& q = needed[i];
+      if (to.x > p.x) q[0] = q[1] = false;
+      if (to.x < p.x) q[2] = q[3] = false;
+      if (to.y > p.y) q[0] = q[2] = false;
+      if (to.y < p.y) q[1] = q[3] = false;
+    };
+    for (std::size_t i = 0; i + 1 < route_.size(); ++i) {
+      drop_towards(i, route_[i + 1]);
+      drop_towards(i + 1, route_[i]);
+    }
+    return needed;
+  }
+
+  invalid_route_error leaves(std::size_t i) const {
+    return invalid_route_error(i, "route leaves the polygon at point " + std::to_string(i) + " " +
+                                      detail::format_point(route_[i]) +
+                                      (i > 0 ? " or on the segment before it" : ""));
+  }
+
+  std::vector<point> route_;
+  vertical_decomposition vertical_, horizontal_;
+  std::vector<rectangle> rectangles_;
+};
+
+}  // namespace orthowatch

@@ -1,0 +1,182 @@
+// SPDX-License-Identifier: MIT
+// orthowatch — dispatch: which row of the solver table runs, in which frame. Within a frame the
+// rows of the algorithm and the model are tried in table order; the first that takes the start
+// and returns a route wins. Which frames are tried depends on the guarantee: an optimum in one
+// frame is an optimum (routes, bends and lengths are the same in every frame), so "optimal"
+// needs one frame in which P is monotone; the paper's route is not, so it is found in every
+// frame that applies and the better one kept.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "../core/errors.hpp"
+#include "../core/polygon.hpp"
+#include "../core/route.hpp"
+#include "../decompose/slabs.hpp"
+#include "../heuristic/simplified_route.hpp"
+#include "../options.hpp"
+#include "frame.hpp"
+#include "table.hpp"
+
+namespace orthowatch {
+
+// A route, the frame it was found in, the algorithm that found it (never `automatic`) and the
+// row of the solver table that ran.
+struct solution {
+  route found;
+  orientation frame = orientation::x;
+  algorithm method = algorithm::paper;
+  const solver_case* solver = nullptr;
+  bool proven_optimal() const { return solver && solver->promise == guarantee::proven_optimal; }
+};
+
+namespace detail {
+
+struct framed_route {
+  route found;
+  const solver_case* row;
+};
+
+// Which rows a frame may try: all, or only those without a step limit (the linear ones).
+enum class rows_allowed { all, linear_only };
+
+// The first row of `method` and the model, in table order, that takes the start and returns a
+// route for ring r (in the frame given). A row for x-monotone polygons that finds r is not
+// x-monotone (not_monotone_error) hands r to the rows of other polygon classes; when none is
+// left, that error goes to the caller.
+inline std::optional<framed_route> solve_in_frame(const ring& r, const std::optional<point>& start,
+                                                  const solve_options& options, algorithm method,
+                                                  rows_allowed allowed = rows_allowed::all) {
+  const frame_input in(r, start, options.model);
+  std::optional<not_monotone_error> not_x_monotone;
+  for (const solver_case& row : solver_table()) {
+    if (row.method != method || row.model != options.model) continue;
+    if (!takes_start(row.start, start.has_value())) continue;
+    if (allowed == rows_allowed::linear_only && row.default_max_steps != 0) continue;
+    if (not_x_monotone && row.shape == polygon_class::x_monotone) continue;
+    try {
+      if (std::optional<route> found = row.run(in, options.max_steps.value_or(row.default_max_steps)))
+        return framed_route{std::move(*found), &row};
+    } catch (const not_path_polygon_error&) {
+      throw;
+    } catch (const not_monotone_error& e) {
+      if (row.shape != polygon_class::x_monotone) throw;
+      not_x_monotone = e;
+    }
+  }
+  if (not_x_monotone) throw *not_x_monotone;
+  return std::nullopt;
+}
+
+inline std::optional<framed_route> solve_in_y_frame(const double* xy, std::size_t n,
+                                                    const solve_options& options, algorithm method,
+                                                    rows_allowed allowed = rows_allowed::all) {
+  return in_y_frame(xy, n, options.start, [&](const ring& r, const std::optional<point>& start) {
+    return solve_in_frame(r, start, options, method, allowed);
+  });
+}
+
+// The paper's route in the frame(s) that `options.frame` asks for.
+inline solution paper_solution(const double* xy, std::size_t n, const solve_options& options) {
+  const algorithm paper = algorithm::paper;
+  if (options.frame == orientation::y) {
+    framed_route in_y = *solve_in_y_frame(xy, n, options, paper);
+    return {std::move(in_y.found), orientation::y, paper, in_y.row};
+  }
+  const ring r = ring::from_xy(xy, n);
+  if (options.frame == orientation::x) {
+    framed_route in_x = *solve_in_frame(r, options.start, options, paper);
+    return {std::move(in_x.found), orientation::x, paper, in_x.row};
+  }
+  std::optional<framed_route> in_x;
+  std::optional<not_path_polygon_error> x_error;
+  try {
+    in_x = solve_in_frame(r, options.start, options, paper);
+  } catch (const not_path_polygon_error& e) {
+    x_error = e;
+  }
+  // An x-monotone polygon is only tried in the y frame when it is y-monotone too (an O(n) check
+  // that usually stops early); looking for a horizontal path dual would cost O(n log n) on
+  // every input.
+  const bool x_monotone = in_x && in_x->row->shape == polygon_class::x_monotone;
+  if (x_monotone && !is_y_monotone(r)) return {std::move(in_x->found), orientation::x, paper, in_x->row};
+  try {
+    framed_route in_y = *solve_in_y_frame(xy, n, options, paper);
+    if (!in_x || better(in_y.found, in_x->found))
+      return {std::move(in_y.found), orientation::y, paper, in_y.row};
+  } catch (const not_path_polygon_error& e) {
+    if (!in_x)
+      throw not_path_polygon_error(
+          x_error->vertex(),
+          std::string(x_error->what()) + "; nor is it y-monotone or a path polygon of its " +
+              "horizontal decomposition: " + e.what(),
+          x_error->rectangle());
+  }
+  return {std::move(in_x->found), orientation::x, paper, in_x->row};
+}
+
+// The optimal route: one frame in which P is monotone, x first. Under "rect" with a start
+// outside the x frame's end boxes, a polygon monotone in both directions tries the y frame's
+// linear rows (its end boxes, Theorem 3) before the x frame's search (Theorem 9).
+inline solution optimal_solution(const double* xy, std::size_t n, const solve_options& options) {
+  const algorithm optimal = algorithm::optimal;
+  const std::optional<point>& start = options.start;
+  if (options.frame != orientation::y) {
+    const ring r = ring::from_xy(xy, n);
+    try {
+      const bool y_boxes_first = options.frame == orientation::automatic && start &&
+                                 options.model == visibility::rect && is_y_monotone(r);
+      const rows_allowed first = y_boxes_first ? rows_allowed::linear_only : rows_allowed::all;
+      if (std::optional<framed_route> in_x = solve_in_frame(r, start, options, optimal, first))
+        return {std::move(in_x->found), orientation::x, optimal, in_x->row};
+      if (std::optional<framed_route> in_y =
+              solve_in_y_frame(xy, n, options, optimal, rows_allowed::linear_only))
+        return {std::move(in_y->found), orientation::y, optimal, in_y->row};
+      framed_route in_x = *solve_in_frame(r, start, options, optimal);
+      return {std::move(in_x.found), orientation::x, optimal, in_x.row};
+    } catch (const not_monotone_error& e) {
+      if (options.frame == orientation::x) throw;
+      if (!is_y_monotone(r))
+        throw not_monotone_error(e.vertex(), std::string(e.what()) +
+                                                 "; nor is it y-monotone, and algorithm "
+                                                 "'optimal' needs a polygon monotone in x or in y");
+    }
+  }
+  framed_route in_y = *solve_in_y_frame(xy, n, options, optimal);
+  return {std::move(in_y.found), orientation::y, optimal, in_y.row};
+}
+
+// The heuristic: the paper's route, simplified on the caller's own polygon.
+inline solution heuristic_solution(const double* xy, std::size_t n, const solve_options& options) {
+  solution found = paper_solution(xy, n, options);
+  found.found = heuristic::simplified_route(ring::from_xy(xy, n), std::move(found.found),
+                                            options.model, options.start.has_value());
+  found.method = algorithm::heuristic;
+  found.solver = &solver_row(algorithm::heuristic, options.model, start_kind::any);
+  return found;
+}
+
+}  // namespace detail
+
+// Solves for `n` vertices given as interleaved x, y doubles, reading the memory only.
+// automatic: optimal when P is monotone in a frame that `options.frame` allows, else paper.
+inline solution dispatch(const double* xy, std::size_t n, const solve_options& options) {
+  switch (options.method) {
+    case algorithm::paper: return detail::paper_solution(xy, n, options);
+    case algorithm::heuristic: return detail::heuristic_solution(xy, n, options);
+    case algorithm::optimal: return detail::optimal_solution(xy, n, options);
+    case algorithm::automatic: break;
+  }
+  try {
+    return detail::optimal_solution(xy, n, options);
+  } catch (const not_monotone_error&) {
+    // No theorem covers a polygon monotone in neither allowed frame: the paper's method, which
+    // also solves path polygons.
+    return detail::paper_solution(xy, n, options);
+  }
+}
+
+}  // namespace orthowatch

@@ -1,0 +1,220 @@
+// SPDX-License-Identifier: MIT
+// orthowatch — the solver table: for every case (algorithm, visibility model, start kind, polygon
+// class) the function that solves it, what it guarantees, what it costs and where it stops.
+// Dispatch (solvers/dispatch.hpp) reads this table and nothing else to choose a solver; the docs
+// (docs/reference/solvers.md) quote it, generated from it, and one test walks every row
+// (tests/solvers/test_solver_table.py). In the spirit of CGAL's Visibility_2: one concept (a row's
+// `run`: a route in the frame, or std::nullopt when the row does not take this start), one
+// header per algorithm, and tags saying what each supports.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <stdexcept>
+#include <utility>
+
+#include "../core/polygon.hpp"
+#include "../core/route.hpp"
+#include "../core/visibility.hpp"
+#include "../decompose/slabs.hpp"
+#include "../heuristic/simplified_route.hpp"
+#include "../optimal/axis_start_anywhere.hpp"
+#include "../optimal/axis_start_on_end_wall.hpp"
+#include "../optimal/axis_without_start.hpp"
+#include "../optimal/rect_start_anywhere.hpp"
+#include "../optimal/rect_start_in_end_box.hpp"
+#include "../optimal/rect_without_start.hpp"
+#include "../options.hpp"
+#include "../paper/path_polygon.hpp"
+#include "../paper/x_monotone.hpp"
+
+namespace orthowatch {
+
+// The start a row takes. none: the float variant. end_box ("rect"): a start that sees all of P
+// on one side of it, U_L or U_R (Theorem 3). end_wall ("axis"): a start on the leftmost or the
+// rightmost wall (Theorem 4). anywhere: any point on the boundary of P. any: none or anywhere.
+enum class start_kind { none, end_box, end_wall, anywhere, any };
+
+// The polygons a row takes, in the frame it is solved in.
+enum class polygon_class { x_monotone, path_polygon, x_monotone_or_path_polygon };
+
+// proven_optimal: the fewest bends, then the least length, over every covering route (docs/
+// theory/). covering: a route that covers P, best effort, with no claim on its bends.
+enum class guarantee { proven_optimal, covering };
+
+inline const char* start_kind_name(start_kind k) {
+  switch (k) {
+    case start_kind::none: return "none";
+    case start_kind::end_box: return "end box";
+    case start_kind::end_wall: return "end wall";
+    case start_kind::anywhere: return "anywhere";
+    case start_kind::any: break;
+  }
+  return "any";
+}
+
+inline const char* polygon_class_name(polygon_class c) {
+  switch (c) {
+    case polygon_class::x_monotone: return "x-monotone";
+    case polygon_class::path_polygon: return "path polygon";
+    case polygon_class::x_monotone_or_path_polygon: break;
+  }
+  return "x-monotone or path polygon";
+}
+
+inline const char* guarantee_name(guarantee g) {
+  return g == guarantee::proven_optimal ? "proven optimal" : "covering, best effort";
+}
+
+// What a row is given: P in the frame it is solved in, the start there, and the model. The
+// slabs and the start check are computed once, on first use, so that several rows share them;
+// a polygon that is not x-monotone makes x_monotone_slabs() throw not_monotone_error.
+class frame_input {
+ public:
+  frame_input(const ring& r, std::optional<point> start, visibility model)
+      : ring_(r), start_(start), model_(model) {}
+
+  const ring& polygon() const { return ring_; }
+  const std::optional<point>& start() const { return start_; }
+  visibility model() const { return model_; }
+
+  const slabs& x_monotone_slabs() const {
+    if (!slabs_) slabs_ = decompose_x_monotone(ring_);
+    return *slabs_;
+  }
+  // The start, checked to lie on the boundary of P (invalid_start_error otherwise).
+  point checked_start() const {
+    if (!start_checked_) check_start(ring_, *start_);
+    start_checked_ = true;
+    return *start_;
+  }
+
+ private:
+  const ring& ring_;
+  std::optional<point> start_;
+  visibility model_;
+  mutable std::optional<slabs> slabs_;
+  mutable bool start_checked_ = false;
+};
+
+// One row. `run` returns the route in the frame, or std::nullopt when the start is not of the
+// row's kind (end_box, end_wall); `max_steps` is the caller's step limit or the row's default.
+struct solver_case {
+  algorithm method;
+  visibility model;
+  start_kind start;
+  polygon_class shape;
+  const char* function;  // the engine, as namespace::name
+  guarantee promise;
+  const char* cost;
+  std::size_t default_max_steps;  // 0: not step-limited
+  const char* basis;              // the result it rests on (docs/theory/)
+  std::optional<route> (*run)(const frame_input&, std::size_t max_steps);
+};
+
+namespace detail {
+
+inline std::optional<route> run_rect_without_start(const frame_input& in, std::size_t) {
+  return optimal::rect_without_start(in.x_monotone_slabs());
+}
+inline std::optional<route> run_rect_start_in_end_box(const frame_input& in, std::size_t) {
+  const slabs& s = in.x_monotone_slabs();
+  return optimal::rect_start_in_end_box(s, in.checked_start());
+}
+inline std::optional<route> run_rect_start_anywhere(const frame_input& in, std::size_t limit) {
+  const slabs& s = in.x_monotone_slabs();
+  return optimal::rect_start_anywhere(s, in.checked_start(), limit);
+}
+inline std::optional<route> run_axis_without_start(const frame_input& in, std::size_t limit) {
+  return optimal::axis_without_start(in.x_monotone_slabs(), limit);
+}
+inline std::optional<route> run_axis_start_on_end_wall(const frame_input& in, std::size_t) {
+  const slabs& s = in.x_monotone_slabs();
+  return optimal::axis_start_on_end_wall(s, in.checked_start());
+}
+inline std::optional<route> run_axis_start_anywhere(const frame_input& in, std::size_t limit) {
+  const slabs& s = in.x_monotone_slabs();
+  return optimal::axis_start_anywhere(s, in.checked_start(), limit);
+}
+// The paper's x-monotone method validates, decomposes and scans in one pass of its own.
+inline std::optional<route> run_paper_x_monotone(const frame_input& in, std::size_t) {
+  return paper::x_monotone_route(in.polygon(), in.model(), in.start());
+}
+inline std::optional<route> run_paper_path_polygon(const frame_input& in, std::size_t) {
+  return paper::path_polygon_route(in.polygon(), in.model(), in.start());
+}
+// The heuristic refines the paper's route on the caller's polygon (dispatch does that, after
+// the paper's frames are chosen), so its rows have no frame solver of their own.
+inline std::optional<route> run_refinement(const frame_input&, std::size_t) { return std::nullopt; }
+
+}  // namespace detail
+
+inline constexpr std::size_t solver_count = 12;
+
+// The table, in dispatch order: within one algorithm and model the first row that takes the
+// start and returns a route wins.
+inline const std::array<solver_case, solver_count>& solver_table() {
+  using a = algorithm;
+  using v = visibility;
+  using k = start_kind;
+  using c = polygon_class;
+  static const std::array<solver_case, solver_count> rows{{
+      {a::optimal, v::rect, k::none, c::x_monotone, "optimal::rect_without_start",
+       guarantee::proven_optimal, "O(n)", 0, "Theorems 1 and 2",
+       &detail::run_rect_without_start},
+      {a::optimal, v::rect, k::end_box, c::x_monotone, "optimal::rect_start_in_end_box",
+       guarantee::proven_optimal, "O(n)", 0, "Theorem 3", &detail::run_rect_start_in_end_box},
+      {a::optimal, v::rect, k::anywhere, c::x_monotone, "optimal::rect_start_anywhere",
+       guarantee::proven_optimal, "exact A* search over every route; polynomial per set of "
+       "rectangles met", optimal::rect_start_anywhere_max_steps, "Theorem 9 (Lemmas 14, 15)",
+       &detail::run_rect_start_anywhere},
+      {a::optimal, v::axis, k::none, c::x_monotone, "optimal::axis_without_start",
+       guarantee::proven_optimal, "exact staircase programme; polynomial",
+       optimal::axis_without_start_max_steps, "Theorem 7 (Theorem 6, Lemma 13)",
+       &detail::run_axis_without_start},
+      {a::optimal, v::axis, k::end_wall, c::x_monotone, "optimal::axis_start_on_end_wall",
+       guarantee::proven_optimal, "O(n)", 0, "Theorem 4",
+       &detail::run_axis_start_on_end_wall},
+      {a::optimal, v::axis, k::anywhere, c::x_monotone, "optimal::axis_start_anywhere",
+       guarantee::proven_optimal, "exact A* search over every route; polynomial",
+       optimal::axis_start_anywhere_max_steps, "Theorem 8 (Lemmas 13, 15)",
+       &detail::run_axis_start_anywhere},
+      {a::paper, v::rect, k::any, c::x_monotone, "paper::x_monotone_route", guarantee::covering,
+       "O(n)", 0, "the seed paper, corrected", &detail::run_paper_x_monotone},
+      {a::paper, v::rect, k::any, c::path_polygon, "paper::path_polygon_route",
+       guarantee::covering, "O(n log n)", 0, "the seed paper's section IV, corrected",
+       &detail::run_paper_path_polygon},
+      {a::paper, v::axis, k::any, c::x_monotone, "paper::x_monotone_route", guarantee::covering,
+       "O(n)", 0, "the seed paper, corrected", &detail::run_paper_x_monotone},
+      {a::paper, v::axis, k::any, c::path_polygon, "paper::path_polygon_route",
+       guarantee::covering, "O(n log n)", 0, "the seed paper's section IV, corrected",
+       &detail::run_paper_path_polygon},
+      {a::heuristic, v::rect, k::any, c::x_monotone_or_path_polygon,
+       "heuristic::simplified_route", guarantee::covering,
+       "O(k (n + k) log(n + k)) per pass; at most 2000 vertices", 0,
+       "the paper's route, simplified while an exact coverage test allows",
+       &detail::run_refinement},
+      {a::heuristic, v::axis, k::any, c::x_monotone_or_path_polygon,
+       "heuristic::simplified_route", guarantee::covering,
+       "O(k (n + k) log(n + k)) per pass; at most 2000 vertices", 0,
+       "the paper's route, simplified while an exact coverage test allows",
+       &detail::run_refinement},
+  }};
+  return rows;
+}
+
+// Does a row of kind `kind` take this start (before its own test, for end_box and end_wall)?
+inline bool takes_start(start_kind kind, bool has_start) {
+  if (kind == start_kind::any) return true;
+  return (kind == start_kind::none) != has_start;
+}
+
+// The row of `method` and `model` for start kind `kind`.
+inline const solver_case& solver_row(algorithm method, visibility model, start_kind kind) {
+  for (const solver_case& row : solver_table())
+    if (row.method == method && row.model == model && row.start == kind) return row;
+  throw std::logic_error("orthowatch: the solver table has no such row");
+}
+
+}  // namespace orthowatch

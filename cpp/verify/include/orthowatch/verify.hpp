@@ -1,0 +1,273 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// orthowatch — exact coverage verification of any orthogonal route in any simple orthogonal
+// polygon, with CGAL's exact kernel and Boolean set operations (target orthowatch::verify).
+//
+// The seen region is built as rectangles by coverage/seen_region.hpp (the derivation is there
+// and in docs/theory/exact-verification.md); here it is joined with CGAL's Boolean set operations, strip by strip, and
+// compared with P. All coordinates involved are input coordinates, held exactly by Epeck.
+#pragma once
+
+#include <CGAL/Boolean_set_operations_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_set_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
+
+#include <algorithm>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <orthowatch/core/polygon.hpp>
+#include <orthowatch/core/simplicity.hpp>
+#include <orthowatch/coverage/seen_region.hpp>
+
+namespace orthowatch {
+
+namespace cgal {
+using kernel = CGAL::Epeck;
+using number = kernel::FT;
+using point = kernel::Point_2;
+using polygon = CGAL::Polygon_2<kernel>;
+using polygon_with_holes = CGAL::Polygon_with_holes_2<kernel>;
+using polygon_set = CGAL::Polygon_set_2<kernel>;
+}  // namespace cgal
+
+// An exact rational as text "p/q" (or "p"), for callers without CGAL's number types.
+inline std::string exact_text(const cgal::number& v) {
+  std::ostringstream s;
+  s << CGAL::exact(v);
+  return s.str();
+}
+
+struct coverage {
+  bool covers = false;
+  std::vector<cgal::polygon_with_holes> uncovered;  // P minus the seen region (regularised)
+  cgal::number uncovered_area = 0;
+  std::optional<cgal::point> witness;  // a point of P that no route point sees
+};
+
+namespace detail {
+
+inline cgal::polygon to_cgal(const rectangle& r) {
+  cgal::polygon out;
+  out.push_back(cgal::point(r.x_min, r.y_min));
+  out.push_back(cgal::point(r.x_max, r.y_min));
+  out.push_back(cgal::point(r.x_max, r.y_max));
+  out.push_back(cgal::point(r.x_min, r.y_max));
+  return out;
+}
+
+inline cgal::number area_of(const rectangle& r) {
+  return (cgal::number(r.x_max) - r.x_min) * (cgal::number(r.y_max) - r.y_min);
+}
+
+// Vertical strips that partition P's x-range, each meeting about `cells_per_strip` cells of the
+// vertical decomposition; their sides are cell sides, so no coordinate is new.
+inline std::vector<double> strip_sides(const vertical_decomposition& d,
+                                       std::size_t cells_per_strip) {
+  std::vector<double> xs;
+  for (const cell& c : d.cells()) {
+    xs.push_back(c.x_left);
+    xs.push_back(c.x_right);
+  }
+  std::sort(xs.begin(), xs.end());
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+  std::vector<double> sides;
+  for (std::size_t i = 0; i < xs.size(); i += cells_per_strip) sides.push_back(xs[i]);
+  if (sides.back() != xs.back()) sides.push_back(xs.back());
+  return sides;
+}
+
+// Rectangles clipped to each strip [sides[j], sides[j+1]] (positive width only).
+inline std::vector<std::vector<rectangle>> clip_to_strips(const std::vector<rectangle>& rects,
+                                                          const std::vector<double>& sides) {
+  std::vector<std::vector<rectangle>> strips(sides.size() - 1);
+  for (const rectangle& r : rects) {
+    // The first strip whose right side is beyond r's left side.
+    std::size_t j = static_cast<std::size_t>(
+        std::upper_bound(sides.begin(), sides.end(), r.x_min) - sides.begin());
+    j = j == 0 ? 0 : j - 1;
+    for (; j + 1 < sides.size() && sides[j] < r.x_max; ++j) {
+      const rectangle part{std::max(r.x_min, sides[j]), std::min(r.x_max, sides[j + 1]), r.y_min,
+                           r.y_max};
+      if (part.x_min < part.x_max) strips[j].push_back(part);
+    }
+  }
+  return strips;
+}
+
+inline cgal::polygon to_cgal(const ring& r) {
+  cgal::polygon out;
+  for (std::size_t i = 0; i < r.size(); ++i) out.push_back(cgal::point(r[i].x, r[i].y));
+  if (out.is_clockwise_oriented()) out.reverse_orientation();
+  return out;
+}
+
+inline cgal::number area_of(const cgal::polygon_with_holes& p) {
+  cgal::number a = p.outer_boundary().area();
+  for (auto h = p.holes_begin(); h != p.holes_end(); ++h) a += h->area();  // holes are clockwise
+  return a;
+}
+
+// Splits a ring at its repeated vertices into simple loops. CGAL's Boolean operations return
+// "relatively simple" boundaries that may touch themselves at a vertex (two uncovered parts meeting
+// at a corner); GeoJSON/OGC polygons must not, so the output is rebuilt from these loops.
+// Drops the vertices where a loop goes straight on (left behind by joins, e.g. at strip cuts).
+inline cgal::polygon without_straight_vertices(const std::vector<cgal::point>& loop) {
+  cgal::polygon out;
+  const std::size_t m = loop.size();
+  for (std::size_t i = 0; i < m; ++i)
+    if (!CGAL::collinear(loop[(i + m - 1) % m], loop[i], loop[(i + 1) % m])) out.push_back(loop[i]);
+  return out;
+}
+
+inline std::vector<cgal::polygon> simple_loops(const cgal::polygon& ring) {
+  std::vector<cgal::polygon> loops;
+  std::vector<cgal::point> stack;
+  for (const cgal::point& p : ring.vertices()) {
+    auto again = std::find(stack.begin(), stack.end(), p);
+    if (again != stack.end()) {
+      if (stack.end() - again >= 3) loops.push_back(without_straight_vertices({again, stack.end()}));
+      stack.erase(again + 1, stack.end());
+      continue;
+    }
+    stack.push_back(p);
+  }
+  if (stack.size() >= 3) loops.push_back(without_straight_vertices(stack));
+  return loops;
+}
+
+// Rebuilds polygons with holes whose rings are all simple: counter-clockwise loops are shells,
+// clockwise loops are holes of the smallest shell that contains them (tested at an edge midpoint,
+// strictly inside because loops share no edge; the smallest, since an island's shell lies inside
+// a hole of a larger shell).
+inline std::vector<cgal::polygon_with_holes> with_simple_rings(
+    const std::vector<cgal::polygon_with_holes>& pieces) {
+  std::vector<cgal::polygon> shells, holes;
+  auto sort_loops = [&](const cgal::polygon& ring) {
+    for (auto& loop : simple_loops(ring))
+      (loop.is_counterclockwise_oriented() ? shells : holes).push_back(std::move(loop));
+  };
+  for (const auto& piece : pieces) {
+    sort_loops(piece.outer_boundary());
+    for (auto h = piece.holes_begin(); h != piece.holes_end(); ++h) sort_loops(*h);
+  }
+  std::vector<std::vector<cgal::polygon>> holes_of(shells.size());
+  for (auto& hole : holes) {
+    const auto a = hole.vertex(0), b = hole.vertex(1);
+    const cgal::point mid((a.x() + b.x()) / 2, (a.y() + b.y()) / 2);
+    std::optional<std::size_t> best;
+    for (std::size_t i = 0; i < shells.size(); ++i)
+      if (shells[i].bounded_side(mid) == CGAL::ON_BOUNDED_SIDE &&
+          (!best || shells[i].area() < shells[*best].area()))
+        best = i;
+    if (best) holes_of[*best].push_back(std::move(hole));
+  }
+  std::vector<cgal::polygon_with_holes> out;
+  for (std::size_t i = 0; i < shells.size(); ++i)
+    out.emplace_back(shells[i], holes_of[i].begin(), holes_of[i].end());
+  return out;
+}
+
+// A point in the interior of the uncovered region, off every polygon, route and region
+// coordinate line: such a point lies in an open cell of the grid of all those lines, where
+// coverage is constant, so it is unseen indeed. It is the lowest-leftmost vertex of an outer
+// boundary (a convex corner, interior up and right) moved half way to the next coordinates.
+inline cgal::point interior_witness(const cgal::polygon_with_holes& piece,
+                                    const std::vector<cgal::number>& xs,
+                                    const std::vector<cgal::number>& ys) {
+  const cgal::polygon& outer = piece.outer_boundary();
+  cgal::point v = *outer.vertices_begin();
+  for (const cgal::point& p : outer.vertices())
+    if (p.x() < v.x() || (p.x() == v.x() && p.y() < v.y())) v = p;
+  std::optional<cgal::number> next_x, next_y;
+  auto consider = [&](const cgal::number& x, const cgal::number& y) {
+    if (x > v.x() && (!next_x || x < *next_x)) next_x = x;
+    if (y > v.y() && (!next_y || y < *next_y)) next_y = y;
+  };
+  for (const cgal::point& p : outer.vertices()) consider(p.x(), p.y());
+  for (auto h = piece.holes_begin(); h != piece.holes_end(); ++h)
+    for (const cgal::point& p : h->vertices()) consider(p.x(), p.y());
+  for (const auto& x : xs) consider(x, v.y());
+  for (const auto& y : ys) consider(v.x(), y);
+  return cgal::point((v.x() + *next_x) / 2, (v.y() + *next_y) / 2);
+}
+
+}  // namespace detail
+
+// Checks exactly whether `route` covers the simple orthogonal polygon `r` under `model`.
+// Throws invalid_route_error for a route that is not a route in P.
+//
+// The work is done strip by strip: P's x-range is cut into vertical strips along cell sides of
+// the vertical decomposition, and in each strip the seen rectangles are joined into one
+// Polygon_set_2 (aggregated join) whose exact area is compared with the area of P in the strip
+// (the sum of its cells' clipped areas). Every seen rectangle lies in P, so the route covers iff
+// every strip is full. CGAL's aggregated join of many adjacent rectangles grows much faster than
+// linearly (50k rectangles: 42 s; 5k: 0.4 s), so one global join would not scale; strips of a
+// bounded number of cells keep the total near-linear. Only a strip that is not full pays for the
+// difference P minus the seen set; the uncovered pieces of all strips are finally joined so that
+// the reported region does not carry the strip cuts.
+inline coverage verify(const ring& r, const std::vector<point>& route, visibility model,
+                       std::size_t cells_per_strip = 64) {
+  const seen_region seen(r, route, model);
+  const vertical_decomposition& d = seen.vertical();
+  std::vector<rectangle> cells;
+  cells.reserve(d.cells().size());
+  for (const cell& c : d.cells()) cells.push_back({c.x_left, c.x_right, c.y_bottom, c.y_top});
+  const std::vector<double> sides = detail::strip_sides(d, cells_per_strip);
+  const auto seen_by_strip = detail::clip_to_strips(seen.rectangles(), sides);
+  const auto cells_by_strip = detail::clip_to_strips(cells, sides);
+
+  coverage out;
+  std::vector<cgal::polygon_with_holes> uncovered_parts;  // per strip, joined at the end
+  for (std::size_t j = 0; j + 1 < sides.size(); ++j) {
+    std::vector<cgal::polygon> parts;
+    for (const rectangle& q : seen_by_strip[j]) parts.push_back(detail::to_cgal(q));
+    cgal::polygon_set seen_set;
+    seen_set.join(parts.begin(), parts.end());
+    std::vector<cgal::polygon_with_holes> pieces;
+    seen_set.polygons_with_holes(std::back_inserter(pieces));
+    cgal::number seen_area = 0, strip_area = 0;
+    for (const auto& piece : pieces) seen_area += detail::area_of(piece);
+    for (const rectangle& q : cells_by_strip[j]) strip_area += detail::area_of(q);
+    if (seen_area == strip_area) continue;
+    std::vector<cgal::polygon> whole;
+    for (const rectangle& q : cells_by_strip[j]) whole.push_back(detail::to_cgal(q));
+    cgal::polygon_set rest;
+    rest.join(whole.begin(), whole.end());
+    rest.difference(seen_set);
+    rest.polygons_with_holes(std::back_inserter(uncovered_parts));
+  }
+  out.covers = uncovered_parts.empty();
+  if (!out.covers) {
+    cgal::polygon_set uncovered;
+    uncovered.join(uncovered_parts.begin(), uncovered_parts.end());
+    std::vector<cgal::polygon_with_holes> pieces;
+    uncovered.polygons_with_holes(std::back_inserter(pieces));
+    out.uncovered = detail::with_simple_rings(pieces);
+    for (const auto& piece : out.uncovered) out.uncovered_area += detail::area_of(piece);
+    std::vector<cgal::number> xs, ys;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      xs.emplace_back(r[i].x);
+      ys.emplace_back(r[i].y);
+    }
+    for (const point& p : route) {
+      xs.emplace_back(p.x);
+      ys.emplace_back(p.y);
+    }
+    out.witness = detail::interior_witness(out.uncovered.front(), xs, ys);
+  }
+  return out;
+}
+
+// Validates any simple orthogonal polygon (not only x-monotone) as orthowatch does: normalisation,
+// then the O(n log n) simplicity sweep.
+inline ring simple_orthogonal_ring(const double* xy, std::size_t n) {
+  ring r = ring::from_xy(xy, n);
+  check_simple(r);
+  return r;
+}
+
+}  // namespace orthowatch

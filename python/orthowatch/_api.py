@@ -26,20 +26,39 @@ PolygonLike = Union[np.ndarray, Sequence[Sequence[float]], Mapping[str, Any], An
 
 @dataclass(frozen=True)
 class Route:
-    """A route: an orthogonal polyline inside P (docs/definitions.md).
+    """A route: an orthogonal polyline inside P (docs/definitions.md), as :func:`solve` found it.
 
-    ``points`` is a read-only (k, 2) float64 array with no repeated consecutive points and no
-    straight-through middle points, so ``bends == max(k - 2, 0)``.
+    Attributes
+    ----------
+    points : numpy.ndarray
+        Read-only (k, 2) float64 array with no repeated consecutive points and no
+        straight-through middle points, so ``bends == max(k - 2, 0)``.
+    bends : int
+        The number of turns.
+    length : float
+        The length, summed exactly and rounded once.
+    visibility : str
+        The model it covers P under.
+    algorithm : str
+        The algorithm that found it: "paper", "heuristic" or "optimal" (never "auto").
+    orientation : str
+        The frame it was found in: "x" or "y" (never "auto").
+    solver : str
+        The row of the solver table that ran (:func:`solver_table`), e.g.
+        ``"optimal::rect_without_start"``.
+    proven_optimal : bool
+        The route has the fewest bends, then the least length, of every route that covers P
+        (from the same start, if one was given). False for best-effort routes.
     """
 
     points: np.ndarray
     bends: int
     length: float
     visibility: str
-    algorithm: str  # the algorithm that found it: "paper", "heuristic" or "optimal" (never "auto")
-    orientation: str = "x"  # the frame the route was found in: "x" or "y" (never "auto")
-    solver: str = ""  # the row of the solver table that ran, e.g. "optimal::rect_without_start"
-    proven_optimal: bool = False  # fewest bends, then least length, over every covering route
+    algorithm: str
+    orientation: str = "x"
+    solver: str = ""
+    proven_optimal: bool = False
 
     @property
     def __geo_interface__(self) -> Dict[str, Any]:
@@ -138,6 +157,16 @@ def as_vertex_array(polygon: PolygonLike) -> np.ndarray:
     GeoJSON-like mapping (Polygon, Feature, or ``{"vertices": ...}``). A C-contiguous float64
     array is returned as is, without a copy. Values that a double cannot hold exactly are
     refused (InvalidArgumentError), never rounded.
+
+    Examples
+    --------
+    >>> import orthowatch
+    >>> orthowatch.as_vertex_array({"vertices": [[0, 0], [2, 0], [2, 1], [0, 1]]}).tolist()
+    [[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]]
+    >>> orthowatch.as_vertex_array([(0, 0), (2**53 + 1, 0)])
+    Traceback (most recent call last):
+    ...
+    orthowatch._errors.InvalidArgumentError: coordinate 9007199254740993 is not exactly representable as a double
     """
     if hasattr(polygon, "__geo_interface__") and not isinstance(polygon, np.ndarray):
         polygon = polygon.__geo_interface__
@@ -192,8 +221,9 @@ def solver_table() -> List[Dict[str, Any]]:
     One dict per row, in dispatch order (within one algorithm and model the first row that takes
     the start wins), with the keys ``algorithm``, ``visibility``, ``start`` (``"none"``,
     ``"end box"``, ``"end wall"``, ``"anywhere"`` or ``"any"``), ``polygon``, ``function``,
-    ``guarantee``, ``cost``, ``max_steps`` (the default step limit, or None) and ``basis`` (the
-    result it rests on, in docs/theory/). ``Route.solver`` names the row that ran.
+    ``guarantee``, ``cost``, ``max_steps`` (the default step limit, or None), ``max_vertices``
+    (the largest polygon it takes, or None), ``basis`` (the result it rests on) and ``doc``
+    (where that is written down). ``Route.solver`` names the row that ran.
 
     Examples
     --------

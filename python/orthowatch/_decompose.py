@@ -15,13 +15,18 @@ from ._errors import NotPathPolygonError
 
 @dataclass(frozen=True)
 class Decomposition:
-    """The vertical decomposition of P: extend the vertical edge at every reflex vertex into the
-    interior until it meets the boundary.
+    """The vertical decomposition of P: the vertical edge at every reflex vertex extended into
+    the interior until it meets the boundary.
 
-    ``cells``: read-only (m, 4) float64 array of rectangles ``x_left, x_right, y_bottom, y_top``.
-    ``right_neighbours[c]`` / ``left_neighbours[c]``: the cells sharing a positive-length part of
-    c's right / left side (the dual graph's edges). ``is_path``: the dual graph is a path (P is a
-    *path polygon*; every x-monotone polygon is one).
+    Attributes
+    ----------
+    cells : numpy.ndarray
+        Read-only (m, 4) float64 array of rectangles ``x_left, x_right, y_bottom, y_top``.
+    right_neighbours, left_neighbours : list of list of int
+        For each cell c, the cells sharing a positive-length part of c's right (left) side: the
+        edges of the dual graph.
+    is_path : bool
+        The dual graph is a path: P is a *path polygon* (every x-monotone polygon is one).
     """
 
     cells: np.ndarray
@@ -47,8 +52,26 @@ class Decomposition:
 def decompose(polygon: PolygonLike) -> Decomposition:
     """The vertical decomposition of any simple orthogonal polygon, in O(n log n).
 
-    Raises InvalidPolygonError (naming the defect and the vertex) if ``polygon`` is not a simple
-    orthogonal polygon.
+    Parameters
+    ----------
+    polygon : array_like or geometry
+        A simple orthogonal polygon, in the forms :func:`solve` accepts.
+
+    Returns
+    -------
+    Decomposition
+
+    Raises
+    ------
+    InvalidPolygonError
+        ``polygon`` is not a simple orthogonal polygon (``.defect``, ``.vertex``).
+
+    Examples
+    --------
+    >>> import orthowatch
+    >>> d = orthowatch.decompose([(0, 0), (3, 0), (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)])
+    >>> d.cells.tolist(), d.is_path, d.path()
+    ([[0.0, 1.0, 0.0, 3.0], [1.0, 2.0, 0.0, 1.0], [2.0, 3.0, 0.0, 3.0]], True, [0, 1, 2])
     """
     cells, right, path, why = _core.vertical_decomposition(as_vertex_array(polygon))
     cells.setflags(write=False)

@@ -6,7 +6,7 @@ up to 10^7 vertices); ``generate(slabs=...)`` builds small, varied test polygons
 counter-clockwise (n, 2) int64 array without repeated or collinear vertices, and both are
 deterministic for a given seed.
 
-Every polygon is described by its slabs (docs/paper-algorithm.md, section 1): boundaries
+Every polygon is described by its slabs (docs/theory/paper-method.md, section 1): boundaries
 x_0 < ... < x_m and intervals [lo_t, hi_t] with lo_t < hi_t, consecutive intervals overlapping
 with positive length and differing in lo or hi. The vertices follow from the slabs: the lower
 chain left to right, then the upper chain right to left.
@@ -15,11 +15,13 @@ chain left to right, then the upper chain right to left.
 from __future__ import annotations
 
 import operator
-from typing import List, Tuple
+from typing import List, Literal, Tuple
 
 import numpy as np
 
 __all__ = ["generate"]
+
+Kind = Literal["monotone", "snake", "spiral", "comb"]
 
 # n_vertices mode: random-walk step range and extra corridor height. Small values keep the
 # corridors short-lived, so a polygon splits into many balanced groups.
@@ -38,32 +40,50 @@ def _as_count(value: object, name: str) -> int:
 
 
 def generate(n_vertices: int | None = None, *, slabs: int | None = None,
-             seed: int = 0, kind: str = "monotone") -> np.ndarray:
-    """A random orthogonal polygon as a C-contiguous (n, 2) int64 array (CCW).
+             seed: int = 0, kind: Kind = "monotone") -> np.ndarray:
+    """A seeded random orthogonal polygon as a C-contiguous (n, 2) int64 array (CCW).
 
-    ``kind="monotone"`` (default), an x-monotone polygon: give exactly one of ``n_vertices``
-    (benchmarks: an even count >= 6; every interior slab boundary changes exactly one chain, so
-    the polygon has n_vertices / 2 - 1 slabs) or ``slabs`` (tests: small polygons, >= 1 slab,
-    where either chain or both may change at a boundary and coordinates come from a small
-    range).
+    Parameters
+    ----------
+    n_vertices : int, optional
+        The exact vertex count (benchmarks). ``kind="monotone"``: even, >= 6; every interior
+        slab boundary changes exactly one chain, so the polygon has n_vertices / 2 - 1 slabs.
+        ``"snake"`` and ``"comb"``: a multiple of 4, >= 8. ``"spiral"``: even, >= 8.
+    slabs : int, optional
+        ``kind="monotone"`` only, instead of ``n_vertices`` (tests): a small polygon of this many
+        slabs (>= 1), where either chain or both may change at a boundary and coordinates come
+        from a small range.
+    seed : int
+        The same seed gives the same polygon.
+    kind : {"monotone", "snake", "spiral", "comb"}
+        ``"monotone"``: x-monotone. ``"snake"``: n_vertices / 4 horizontal corridors joined
+        alternately at the right and the left end; a y-monotone path polygon. ``"spiral"``: a
+        corridor of width 2 winding outwards in n_vertices / 2 - 1 arms; a path polygon in both
+        frames, from 10 vertices neither x- nor y-monotone. ``"comb"``: a vertical spine with
+        n_vertices / 4 - 1 horizontal teeth; y-monotone, and from 3 teeth (16 vertices) not a
+        path polygon of its vertical decomposition, so it is solved with x and y swapped.
+        All kinds are vectorised up to 10^7 vertices.
 
-    ``kind="snake"``, a path polygon that is not x-monotone: ``n_vertices`` (a multiple of 4,
-    >= 8) gives n_vertices / 4 horizontal corridors of random heights and gaps, joined
-    alternately at the right and the left end by connectors of random widths. Snakes are
-    y-monotone.
+    Returns
+    -------
+    numpy.ndarray
+        (n, 2) int64, counter-clockwise, without repeated or collinear vertices.
 
-    ``kind="spiral"``: ``n_vertices`` (even, >= 8) gives a corridor of width 2 winding outwards
-    counter-clockwise in n_vertices / 2 - 1 straight arms of random lengths. Both its vertical
-    and its horizontal decomposition are paths; from 10 vertices it is neither x- nor
-    y-monotone.
+    Raises
+    ------
+    TypeError
+        Not exactly one of ``n_vertices`` and ``slabs`` (``slabs`` only with "monotone").
+    ValueError
+        A count out of range, or an unknown kind.
 
-    ``kind="comb"``: ``n_vertices`` (a multiple of 4, >= 8) gives a vertical spine with
-    n_vertices / 4 - 1 horizontal teeth of random lengths, thicknesses and gaps pointing right.
-    Combs are y-monotone, so their horizontal decomposition is a path; from 3 teeth
-    (16 vertices) the vertical one is not (the spine has every tooth as a neighbour), so they are
-    solved with x and y swapped (``solve(..., orientation="auto")``).
-
-    The path kinds are vectorised up to 10^7 vertices. The same seed gives the same polygon.
+    Examples
+    --------
+    >>> import orthowatch
+    >>> p = orthowatch.generate(8, seed=1)
+    >>> p.shape, p.dtype.name
+    ((8, 2), 'int64')
+    >>> orthowatch.solve(orthowatch.generate(12, kind="spiral")).algorithm
+    'paper'
     """
     if kind in _PATH_KINDS:
         if n_vertices is None or slabs is not None:

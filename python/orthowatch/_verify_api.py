@@ -19,10 +19,19 @@ RouteLike = Any  # Route, (k, 2) array-like, (x, y), shapely LineString/Point, G
 class Coverage:
     """The exact answer of :func:`verify`.
 
-    ``covers``: every point of P is seen by some route point. ``uncovered``: P minus the seen
-    region, as GeoJSON-like Polygon dicts (closed rings, outer counter-clockwise; feed them to
-    ``shapely.geometry.shape``). ``uncovered_area``: its exact area. ``witness``: a point of P no
-    route point sees (exact rationals), None when covered.
+    Attributes
+    ----------
+    covers : bool
+        Every point of P is seen by some point of the route.
+    uncovered : list of dict
+        P minus the seen region, as GeoJSON-like Polygon dicts (closed rings, outer
+        counter-clockwise; feed them to ``shapely.geometry.shape``).
+    uncovered_area : fractions.Fraction
+        The exact area of ``uncovered``.
+    witness : (Fraction, Fraction) or None
+        A point of P that no point of the route sees, None when the route covers.
+    visibility : str
+        The model checked.
     """
 
     covers: bool
@@ -59,7 +68,17 @@ def _route_coordinates(route: RouteLike) -> Any:
 
 
 def as_route_array(route: RouteLike) -> np.ndarray:
-    """The route's points as a C-contiguous (k, 2) float64 array (exact; see as_vertex_array)."""
+    """The route's points as a C-contiguous (k, 2) float64 array.
+
+    Accepts the route forms of :func:`verify`. Values a double cannot hold exactly are refused
+    (InvalidArgumentError), never rounded, as in :func:`as_vertex_array`.
+
+    Examples
+    --------
+    >>> import orthowatch
+    >>> orthowatch.as_route_array({"route": [[0, 0], [2, 0]]}).tolist()
+    [[0.0, 0.0], [2.0, 0.0]]
+    """
     coords = _route_coordinates(route)
     try:
         arr = coords if isinstance(coords, np.ndarray) else np.asarray(coords, dtype=object)
@@ -82,12 +101,42 @@ def _geojson_polygon(rings: List[np.ndarray]) -> Dict[str, Any]:
 def verify(polygon: PolygonLike, route: RouteLike, *, visibility: str = "rect") -> Coverage:
     """Checks exactly whether ``route`` covers ``polygon`` under ``visibility``.
 
-    ``polygon`` is any simple orthogonal polygon (not only x-monotone), in the forms
-    :func:`orthowatch.solve` accepts. ``route`` is a :class:`Route`, a (k, 2) array-like of
-    points (consecutive points axis-parallel; one point is a route), a shapely LineString/Point,
-    a GeoJSON LineString/Point/Feature, or ``{"route": [...]}`` (``orthowatch solve --json``
-    output). Raises InvalidPolygonError, InvalidRouteError (empty, diagonal, or leaving P) or
-    InvalidArgumentError.
+    The check is exact: CGAL's exact kernel joins the region the route sees and compares it with
+    P (docs/theory/exact-verification.md). It shares no code with the solvers.
+
+    Parameters
+    ----------
+    polygon : array_like or geometry
+        Any simple orthogonal polygon (not only x-monotone), in the forms :func:`solve` accepts.
+    route : Route, array_like or geometry
+        A :class:`Route`, a (k, 2) array-like of points (consecutive points axis-parallel; one
+        point is a route), a shapely LineString or Point, a GeoJSON LineString, Point or
+        Feature, or ``{"route": [...]}`` (the output of ``orthowatch solve --json``).
+    visibility : {"rect", "axis"}
+        The visibility model (docs/definitions.md).
+
+    Returns
+    -------
+    Coverage
+
+    Raises
+    ------
+    InvalidPolygonError
+        The polygon is not a simple orthogonal polygon.
+    InvalidRouteError
+        The route is empty, has a diagonal segment or leaves P (``.index``).
+    InvalidArgumentError
+        A bad option or coordinate.
+
+    Examples
+    --------
+    >>> import orthowatch
+    >>> u = [(0, 0), (3, 0), (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)]
+    >>> orthowatch.verify(u, [(1, 0), (2, 0)]).covers
+    True
+    >>> c = orthowatch.verify(u, [(1.5, 1)])
+    >>> c.covers, c.uncovered_area, c.witness is not None
+    (False, Fraction(4, 1), True)
     """
     _check_option("visibility", visibility, VISIBILITY_MODELS)
     vertices = as_vertex_array(polygon)

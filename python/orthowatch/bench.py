@@ -21,8 +21,8 @@ polygons each (C / 5 from 10^5; "rect", no start), how often the paper's route h
 than ``algorithm="optimal"`` (and how many more), how often it has as many bends but is longer
 (and the mean relative excess), and both C++ times with the optimum's time per vertex; and the
 time of ``algorithm="optimal"`` from the lowest vertex of the leftmost wall (a start that sees
-all of P on one side of it: docs/optimal.md, Theorem 3). A second table does the same under
-"axis" from that start (docs/optimal.md, Theorem 4), the paper's route also from it. A third
+all of P on one side of it: docs/theory/rect-start-in-box.md, Theorem 3). A second table does the same under
+"axis" from that start (docs/theory/axis-start-on-wall.md, Theorem 4), the paper's route also from it. A third
 does the same under "axis" without a start (Theorem 7, an exact polynomial programme, with a
 step limit of 64 steps per vertex, raised from the default 2^25 so that 10^7 vertices are
 measured; a size whose polygons all exceed it prints that they were refused). The last two do
@@ -162,7 +162,7 @@ def _exact_length(points: np.ndarray) -> Fraction:
 
 
 def _wall_vertex(vertices: np.ndarray) -> Tuple[float, float]:
-    """The lowest vertex of the leftmost wall: a start in U_L (docs/optimal.md, Theorem 3) and
+    """The lowest vertex of the leftmost wall: a start in U_L (docs/theory/rect-start-in-box.md, Theorem 3) and
     on the wall (Theorem 4)."""
     x_min = vertices[:, 0].min()
     return float(x_min), float(vertices[vertices[:, 0] == x_min, 1].min())
@@ -253,7 +253,7 @@ def optimal_table(sizes: List[int], count: int) -> None:
 
 def optimal_axis_table(sizes: List[int], count: int) -> None:
     """The paper's route against the optimum under "axis" from the lowest vertex of the leftmost
-    wall (docs/optimal.md, Theorem 4), both from that start, on generated polygons."""
+    wall (docs/theory/axis-start-on-wall.md, Theorem 4), both from that start, on generated polygons."""
     from . import _core
     from ._generate import generate
 
@@ -280,7 +280,7 @@ _AXIS_FLOAT_STEPS_PER_VERTEX = 64
 
 
 def optimal_axis_float_table(sizes: List[int], count: int) -> None:
-    """The paper's route against the optimum under "axis" without a start (docs/optimal.md,
+    """The paper's route against the optimum under "axis" without a start (docs/theory/,
     Theorem 7: an exact programme, polynomial, which stops after a step limit), on generated
     polygons. A size whose every polygon is refused prints one line saying so."""
     from . import _core
@@ -339,7 +339,7 @@ def _start_off_the_boxes(vertices: np.ndarray) -> Optional[Tuple[float, float]]:
 
 
 def optimal_search_table(sizes: List[int], count: int, visibility: str) -> None:
-    """The paper's route against the optimum from a start in neither box (docs/optimal.md,
+    """The paper's route against the optimum from a start in neither box (docs/theory/,
     Theorem 9 under "rect", Theorem 8 under "axis": exact searches, A* with Lemma 15's bounds,
     which stop after a step limit), both from that start, on generated polygons."""
     from . import _core

@@ -22,7 +22,7 @@ from typing import Any, Dict, NoReturn, Optional, Sequence
 from . import __version__
 from ._api import ALGORITHMS, ORIENTATIONS, VISIBILITY_MODELS, Route, solve
 from ._errors import OrthowatchError
-from ._solver_docs import solver_table_markdown, solver_table_text
+from ._docs import solver_table_markdown, solver_table_text
 from ._verify_api import Coverage, verify
 
 EXIT_BAD_INPUT = 2

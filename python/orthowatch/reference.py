@@ -1,7 +1,7 @@
-"""Pure-Python reference for ``algorithm="paper"`` (docs/paper-algorithm.md, sections 1-6 and 8).
+"""Pure-Python reference for ``algorithm="paper"`` (docs/theory/paper-method.md, sections 1-6 and 8).
 
 This module is the *independent reference* the C++ core is tested against. It is written from
-the contract in docs/paper-algorithm.md and docs/definitions.md alone, with no code shared with
+the contract in docs/theory/paper-method.md and docs/definitions.md alone, with no code shared with
 the core (it never imports ``orthowatch._core``), and it implements the rules literally:
 slabs, greedy balanced groups, align heights, the untrimmed path Pi, trimming, and the fixed
 variant.
@@ -473,7 +473,7 @@ def _solve_y_frame(vertices: Any, visibility: str,
 def solve(vertices: Any, *, visibility: str = "rect",
           start: Optional[Sequence[Number]] = None,
           orientation: str = "auto") -> ReferenceRoute:
-    """The route of docs/paper-algorithm.md for an x-monotone or y-monotone orthogonal polygon.
+    """The route of docs/theory/paper-method.md for an x-monotone or y-monotone orthogonal polygon.
 
     ``vertices`` is a sequence of (x, y) or an (n, 2) array, either orientation; repeated
     consecutive vertices, a closing vertex and collinear middle vertices are removed.

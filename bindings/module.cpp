@@ -127,7 +127,7 @@ py::list solver_table() {
   for (const orthowatch::solver_case& row : orthowatch::solver_table()) {
     py::dict d;
     d["algorithm"] = orthowatch::algorithm_name(row.method);
-    d["visibility"] = orthowatch::visibility_name(row.model);
+    d["visibility"] = orthowatch::models_name(row.model);
     d["start"] = orthowatch::start_kind_name(row.start);
     d["polygon"] = orthowatch::polygon_class_name(row.shape);
     d["function"] = row.function;
@@ -135,7 +135,10 @@ py::list solver_table() {
     d["cost"] = row.cost;
     d["max_steps"] = row.default_max_steps == 0 ? py::object(py::none())
                                                 : py::object(py::int_(row.default_max_steps));
+    d["max_vertices"] = row.max_vertices == 0 ? py::object(py::none())
+                                              : py::object(py::int_(row.max_vertices));
     d["basis"] = row.basis;
+    d["doc"] = row.doc;
     rows.append(d);
   }
   return rows;

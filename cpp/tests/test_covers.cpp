@@ -1,5 +1,5 @@
 // The CGAL-free exact coverage test (orthowatch/covers.hpp); the verdicts are worked out from
-// docs/optimal.md Lemma 1 (rect) and the definitions (axis).
+// docs/theory/ Lemma 1 (rect) and the definitions (axis).
 #include <doctest/doctest.h>
 
 #include <orthowatch/coverage/covers.hpp>

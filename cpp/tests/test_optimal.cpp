@@ -1,5 +1,5 @@
 // algorithm::optimal (orthowatch/optimal.hpp): the issue's examples, worked out by hand with
-// docs/optimal.md, Corollary 1; random chains against the plain programme over every height,
+// docs/theory/rect-float-two-windows.md, Corollary 1; random chains against the plain programme over every height,
 // without a start and from the end walls (Theorem 3); "axis" from the end walls (Theorem 4),
 // without a start (Theorem 7) and from other starts (Theorem 8); "rect" from starts in neither of
 // Theorem 3's boxes (Theorem 9); the consistency of their A* bounds (Lemma 15); the default
@@ -369,7 +369,7 @@ TEST_CASE("Theorem 7: \"axis\" without a start, and its state limit") {
   CHECK(vertical.bends() == 0);
   CHECK(vertical.length() == 3.0);
   CHECK(axis_covers(z, vertical));
-  // docs/optimal.md's counterexample to Conjecture 4: with the ends 4 and 12, L = [0, 3] and
+  // docs/theory/'s counterexample to Conjecture 4: with the ends 4 and 12, L = [0, 3] and
   // R' = [2, 5], and the chords at heights 2 and 3 from x = 4 reach x = 15, past 12. So
   // (4, 0) -> (4, 2) -> (12, 2) -> (12, 5) meets all four watch segments: 2 bends, length 13.
   // (4, 0) -> (4, 3) -> (12, 3) -> (12, 5) costs the same; either may be returned.
@@ -412,7 +412,7 @@ TEST_CASE("Theorem 9: \"rect\" from a start in neither box, and its state limit"
   o.max_steps = 1000;
   CHECK(orthowatch::solve(z.data(), 8, o).points == u_turn.points);
   o.max_steps.reset();
-  // docs/optimal.md's counterexample to the universal ends: from (4, 0.5) right along y = 0.5 to
+  // docs/theory/'s counterexample to the universal ends: from (4, 0.5) right along y = 0.5 to
   // x = 5, then up to 3, watching the leftmost column through [4, 5] x [1, 2]: 1 bend, 3.5.
   const auto ends = test::flat({{3, 1}, {4, 1}, {4, 0}, {5, 0}, {5, 1}, {6, 1}, {6, 3}, {7, 3},
                                 {7, 4}, {5, 4}, {5, 2}, {3, 2}});
@@ -501,7 +501,7 @@ TEST_CASE("the default, automatic, is optimal on monotone polygons and paper on 
 }
 
 TEST_CASE("Theorems 8 and 9's A* bounds are consistent: no move lowers them more than it costs") {
-  // rest_bounds (detail/grid_search.hpp, docs/optimal.md Lemma 15) on random slab lists: at
+  // rest_bounds (detail/grid_search.hpp, docs/theory/ Lemma 15) on random slab lists: at
   // every state of random pairs of ends, for every move the search makes, bound(u) <= cost(u ->
   // w) + bound(w) in (bends, length) order, and both are 0 once both ends are reached.
   std::mt19937 rng(15);

@@ -1,4 +1,4 @@
-// orientation: x, y and automatic (orthowatch.hpp; docs/paper-algorithm.md section 8).
+// orientation: x, y and automatic (orthowatch.hpp; docs/theory/paper-method.md section 8).
 #include <doctest/doctest.h>
 
 #include "helpers.hpp"

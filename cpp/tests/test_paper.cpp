@@ -1,5 +1,5 @@
 // algorithm="paper" on hand cases; each expected route is worked out from
-// docs/paper-algorithm.md in the comment above it.
+// docs/theory/paper-method.md in the comment above it.
 #include <doctest/doctest.h>
 
 #include "helpers.hpp"

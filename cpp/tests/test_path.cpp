@@ -1,5 +1,5 @@
 // algorithm="paper" on path polygons (orthowatch/path.hpp); expected routes worked out from
-// section 7 of docs/paper-algorithm.md.
+// section 7 of docs/theory/paper-method.md.
 #include <doctest/doctest.h>
 
 #include "helpers.hpp"

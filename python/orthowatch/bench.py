@@ -44,7 +44,7 @@ import subprocess
 import sys
 import time
 from fractions import Fraction
-from typing import Callable, Dict, List, Optional, Tuple
+from typing import Callable, Dict, Iterator, List, Optional, Tuple
 
 import numpy as np
 
@@ -225,10 +225,17 @@ def _polygons_per_size(full_count: int, n: int) -> int:
     return full_count if n < 10**5 else max(3, full_count // 5)
 
 
+def _generated(n: int, polygons: int) -> Iterator[np.ndarray]:
+    """The generated polygons of one size (seeds 0, 1, ...), as float64 arrays for the core."""
+    from ._generate import generate
+
+    for seed in range(polygons):
+        yield np.ascontiguousarray(generate(n - n % 2, seed=seed), np.float64)
+
+
 def optimal_table(sizes: List[int], count: int) -> None:
     """The paper's route against the optimum ("rect", float variant) on generated polygons."""
     from . import _core
-    from ._generate import generate
 
     print(f"orthowatch.bench --optimal: visibility=rect, no start; {count} generate(n) polygons "
           "per size (a fifth of that from 10^5 vertices); extra = paper - optimum; C++ core "
@@ -240,8 +247,7 @@ def optimal_table(sizes: List[int], count: int) -> None:
         polygons = _polygons_per_size(count, n)
         tally = _PaperAgainstOptimum()
         t_wall = 0.0
-        for seed in range(polygons):
-            vertices = np.ascontiguousarray(generate(n - n % 2, seed=seed), np.float64)
+        for vertices in _generated(n, polygons):
             tally.add(_core.solve(vertices, "rect", "optimal", None, "x"),
                       _core.solve(vertices, "rect", "paper", None, "x"),
                       _numpy_pass(vertices))
@@ -255,7 +261,6 @@ def optimal_axis_table(sizes: List[int], count: int) -> None:
     """The paper's route against the optimum under "axis" from the lowest vertex of the leftmost
     wall (docs/theory/axis-start-on-wall.md, Theorem 4), both from that start, on generated polygons."""
     from . import _core
-    from ._generate import generate
 
     print(f"orthowatch.bench --optimal: visibility=axis, start = the lowest vertex of the "
           f"leftmost wall (Theorem 4); {count} generate(n) polygons per size (a fifth of that "
@@ -265,8 +270,7 @@ def optimal_axis_table(sizes: List[int], count: int) -> None:
     for n in sizes:
         polygons = _polygons_per_size(count, n)
         tally = _PaperAgainstOptimum()
-        for seed in range(polygons):
-            vertices = np.ascontiguousarray(generate(n - n % 2, seed=seed), np.float64)
+        for vertices in _generated(n, polygons):
             start = _wall_vertex(vertices)
             tally.add(_core.solve(vertices, "axis", "optimal", start, "x"),
                       _core.solve(vertices, "axis", "paper", start, "x"),
@@ -285,7 +289,6 @@ def optimal_axis_float_table(sizes: List[int], count: int) -> None:
     polygons. A size whose every polygon is refused prints one line saying so."""
     from . import _core
     from ._errors import InvalidArgumentError
-    from ._generate import generate
 
     print(f"orthowatch.bench --optimal: visibility=axis, no start (Theorem 7); {count} "
           "generate(n) polygons per size (a fifth of that from 10^5 vertices); extra = paper - "
@@ -297,8 +300,7 @@ def optimal_axis_float_table(sizes: List[int], count: int) -> None:
         polygons = _polygons_per_size(count, n)
         tally = _PaperAgainstOptimum()
         refused = 0
-        for seed in range(polygons):
-            vertices = np.ascontiguousarray(generate(n - n % 2, seed=seed), np.float64)
+        for vertices in _generated(n, polygons):
             try:
                 optimal = _core.solve(vertices, "axis", "optimal", None, "x",
                                             max(2**25, _AXIS_FLOAT_STEPS_PER_VERTEX * n))
@@ -344,7 +346,6 @@ def optimal_search_table(sizes: List[int], count: int, visibility: str) -> None:
     which stop after a step limit), both from that start, on generated polygons."""
     from . import _core
     from ._errors import InvalidArgumentError
-    from ._generate import generate
 
     theorem = "Theorem 9" if visibility == "rect" else "Theorem 8"
     print(f"orthowatch.bench --optimal: visibility={visibility}, start = an edge midpoint whose "
@@ -357,8 +358,7 @@ def optimal_search_table(sizes: List[int], count: int, visibility: str) -> None:
         polygons = _polygons_per_size(count, n)
         tally = _PaperAgainstOptimum()
         refused = solved = 0
-        for seed in range(polygons):
-            vertices = np.ascontiguousarray(generate(n - n % 2, seed=seed), np.float64)
+        for vertices in _generated(n, polygons):
             start = _start_off_the_boxes(vertices)
             if start is None:
                 continue

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // orthowatch — algorithm="optimal" for visibility "axis" from any start point (fixed variant):
-// the exact programme of docs/optimal.md, Theorem 8.
+// the exact programme of docs/theory/axis-start-anywhere.md, Theorem 8.
 //
 // Starts on an end wall have Theorem 4's O(n) solver (axis_start_on_end_wall.hpp). For every other start
 // no normal form is proved, so this programme searches every route (detail/grid_search.hpp, on
@@ -92,18 +92,19 @@ class watch_coverage {
 namespace optimal {
 
 // An optimal route (fewest bends, then least length) under "axis" that starts at `start`, a
-// point of P, for a validated x-monotone polygon given by its slabs (docs/optimal.md, Theorem 8
+// point of P, for a validated x-monotone polygon given by its slabs (docs/theory/axis-start-anywhere.md, Theorem 8
 // in general; Theorem 4's O(n) solver for a start on an end wall). Throws
 // invalid_argument_error once the programme has taken `max_steps` steps.
 inline route axis_start_anywhere(const slabs& s, point start,
                                 std::size_t max_steps = axis_start_anywhere_max_steps) {
   if (std::optional<route> on_wall = axis_start_on_end_wall(s, start)) return std::move(*on_wall);
-  const detail::start_grid g(s, start);
-  detail::step_budget budget{max_steps, max_steps, &detail::axis_start_anywhere_limit};
-  return detail::best_route_over_ends(s, g, start, budget, [&](std::size_t ia, std::size_t ib) {
-    budget.spend(ib - ia + 1);  // the watch segments' scans read up to this many slabs
-    return detail::watch_coverage(g, detail::grid_watch_segments(s, g, ia, ib));
-  });
+  return detail::best_route_over_ends(
+      s, start, max_steps, detail::axis_start_anywhere_limit,
+      [&](const detail::start_grid& g, detail::step_budget& budget, std::size_t ia,
+          std::size_t ib) {
+        budget.spend(ib - ia + 1);  // the watch segments' scans read up to this many slabs
+        return detail::watch_coverage(g, detail::grid_watch_segments(s, g, ia, ib));
+      });
 }
 
 }  // namespace optimal

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // orthowatch — algorithm="optimal" for visibility "axis" from a start on an end wall
-// (docs/optimal.md, Lemma 7 and Theorem 4).
+// (docs/theory/wall-start-staircase.md, Lemma 7 and Theorem 4).
 //
 // From a start s on the leftmost wall an optimal route is a staircase going right (Lemma 7) to
 // some end b: the right wall x_max, or a slab boundary x_c right of which the slabs nest. For
@@ -314,7 +314,7 @@ class wall_chain : chain_state {
 namespace optimal {
 
 // An optimal route under "axis" from `start` (fixed variant) if the start lies on the leftmost
-// or the rightmost wall of the slabs (docs/optimal.md, Theorem 4); std::nullopt for other
+// or the rightmost wall of the slabs (docs/theory/axis-start-on-wall.md, Theorem 4); std::nullopt for other
 // starts, for which nothing is proved yet. The start must be a point of P.
 inline std::optional<route> axis_start_on_end_wall(const slabs& s, point start) {
   const auto on_wall = [&](double x, double lo, double hi) {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // orthowatch — algorithm="optimal" for visibility "axis" without a start point (float variant):
-// the exact staircase programme of docs/optimal.md, Theorem 7.
+// the exact staircase programme of docs/theory/axis-float-programme.md, Theorem 7.
 //
 // Three facts make the problem finite and small:
 // - Theorem 6: every optimal route is an x-monotone staircase, from some x_a to some x_b;
@@ -16,7 +16,7 @@
 // Cost: O(S log S) for the S states settled, at most the sum over the end pairs of
 // sum_{c=a..b} 48 h_c, h_c the polygon heights in P's section at x_c; 5 bytes per settled state
 // for the trace. That is polynomial, not the near-linear bound the other cases meet
-// (docs/optimal.md says what is open), so the search gives up with invalid_argument_error after
+// (docs/theory/ says what is open), so the search gives up with invalid_argument_error after
 // `axis_without_start_max_steps` steps. Cuts keep S small without changing the answer: a state is
 // dropped when its bends plus the fewest bends still needed to reach x_b exceed the optimum's
 // (known in advance), or when its length plus x_b - x_c is not below the best route found for
@@ -425,7 +425,7 @@ inline bool watch_bound_at_least(const slabs& s, std::size_t a, std::size_t b,
 namespace optimal {
 
 // An optimal route (fewest bends, then least length) under "axis", float variant, for a
-// validated x-monotone polygon given by its slabs (docs/optimal.md, Theorem 7). Throws
+// validated x-monotone polygon given by its slabs (docs/theory/axis-float-programme.md, Theorem 7). Throws
 // invalid_argument_error once the programme has taken `max_steps` steps.
 inline route axis_without_start(const slabs& s,
                                 std::size_t max_steps = axis_without_start_max_steps) {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // orthowatch — algorithm="optimal" for visibility "rect" from any start point (fixed variant):
-// the exact programme of docs/optimal.md, Theorem 9.
+// the exact programme of docs/theory/rect-start-anywhere.md, Theorem 9.
 //
 // Starts that see all of P on one side of them have Theorem 3's O(n) solver (rect_start_in_end_box.hpp). For
 // every other start no normal form is proved, so this programme searches every route
@@ -201,19 +201,20 @@ class rectangle_coverage {
 namespace optimal {
 
 // An optimal route (fewest bends, then least length) under "rect" that starts at `start`, a
-// point of P, for a validated x-monotone polygon given by its slabs (docs/optimal.md: Theorem
+// point of P, for a validated x-monotone polygon given by its slabs (docs/theory/: Theorem
 // 3's O(n) solver for a start in U_L or U_R, Theorem 9 for every other). Throws
 // invalid_argument_error once the programme has taken `max_steps` steps.
 inline route rect_start_anywhere(const slabs& s, point start,
                                 std::size_t max_steps = rect_start_anywhere_max_steps) {
   if (std::optional<route> in_box = rect_start_in_end_box(s, start)) return std::move(*in_box);
-  const detail::start_grid g(s, start);
   const detail::rectangle_reaches reaches(s);
-  detail::step_budget budget{max_steps, max_steps, &detail::rect_start_anywhere_limit};
-  return detail::best_route_over_ends(s, g, start, budget, [&](std::size_t ia, std::size_t ib) {
-    budget.spend(1);
-    return detail::rectangle_coverage(s, g, reaches, ia, ib, budget);
-  });
+  return detail::best_route_over_ends(
+      s, start, max_steps, detail::rect_start_anywhere_limit,
+      [&](const detail::start_grid& g, detail::step_budget& budget, std::size_t ia,
+          std::size_t ib) {
+        budget.spend(1);
+        return detail::rectangle_coverage(s, g, reaches, ia, ib, budget);
+      });
 }
 
 }  // namespace optimal

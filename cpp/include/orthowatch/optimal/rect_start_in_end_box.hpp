@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // orthowatch — algorithm="optimal" for visibility "rect" from a start point that sees all of P
-// on one side of it (docs/optimal.md, Theorem 3), in O(n).
+// on one side of it (docs/theory/rect-start-in-box.md, Theorem 3), in O(n).
 //
 //
 // Theorem 3: a start point s in U_L = [x_min, A] x I_first sees every point of P left of it, and
@@ -51,7 +51,7 @@ namespace optimal {
 
 // An optimal route from `start` (fixed variant) under "rect" if the start sees all of P on one
 // side of it, that is lies in U_L = [x_min, A] x I_first or in U_R = [B, x_max] x I_last
-// (docs/optimal.md, Theorem 3); std::nullopt for other starts, for which nothing is proved yet.
+// (docs/theory/rect-start-in-box.md, Theorem 3); std::nullopt for other starts, for which nothing is proved yet.
 // The start must be a point of P (check_start checks that it is on the boundary).
 inline std::optional<route> rect_start_in_end_box(const slabs& s, point start) {
   if (detail::in_left_box(s, start)) return detail::optimal_from_left_box(s, start);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // orthowatch — algorithm="optimal" for visibility "rect": a route with the fewest bends and, among
-// those, the least length, over all routes (docs/optimal.md), without a start point (Theorem 1,
+// those, the least length, over all routes (docs/theory/), without a start point (Theorem 1,
 // Corollary 1).
 //
 // Corollary 1 reduces the problem to a staircase between two fixed windows. Let A be the largest
@@ -15,7 +15,7 @@
 // columns between A and B, a virtual column holding I_last. Changing height between two real
 // columns costs two bends (H V H), between a virtual and a real column one (the route starts or
 // ends with a vertical segment), and |z_c - z_{c+1}| of length. window_staircase solves this
-// chain exactly in O(k) for k columns (docs/optimal.md, Theorem 2), with exact lengths; so the
+// chain exactly in O(k) for k columns (docs/theory/chain-programme-linear.md, Theorem 2), with exact lengths; so the
 // whole solve is O(n) after the slab decomposition.
 #pragma once
 

@@ -14,7 +14,7 @@
 // Every cell's full x-range is traversed by a leg at a height inside the cell, so every vertical
 // chord of P meets the route and it covers P under both models. Under "rect" the paper's cuts
 // (Algorithm 2) trim the first run's start and the last run's end (their funnel argument only uses
-// the run's own cells). docs/paper-algorithm.md, section 7, is the contract.
+// the run's own cells). docs/theory/paper-method.md, section 7, is the contract.
 #pragma once
 
 #include <algorithm>
@@ -98,7 +98,7 @@ inline run_legs legs_of_run(const vertical_decomposition& d, const std::vector<s
     while (groups[g].x_end < xr[i]) ++g;
     out.leg_of_cell.push_back(g);
   }
-  // Right cut of the last group: b' = max(b, X_k^start) (docs/paper-notes.md, note 4).
+  // Right cut of the last group: b' = max(b, X_k^start) (docs/theory/paper-errata.md, note 4).
   out.start_cut = dir * a;
   out.end_cut = dir * std::max(b, groups[groups.size() - 1].x_start);
   return out;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // orthowatch — algorithm="paper": the seed paper's route for x-monotone orthogonal polygons,
-// with the corrections that make it cover P. docs/paper-algorithm.md is the contract this file
-// implements rule by rule; docs/paper-notes.md explains every deviation from the printed paper.
+// with the corrections that make it cover P. docs/theory/paper-method.md is the contract this file
+// implements rule by rule; docs/theory/paper-errata.md explains every deviation from the printed paper.
 #pragma once
 
 #include <algorithm>
@@ -247,12 +247,12 @@ class align_path {
   const group_table* groups_;
 };
 
-// The float route T as a stretch [from, to] of Pi (section 5 of docs/paper-algorithm.md).
+// The float route T as a stretch [from, to] of Pi (section 5 of docs/theory/paper-method.md).
 struct trimmed_stretch {
   align_path::position from, to;
 };
 
-// Algorithm 2, corrected (section 5 of docs/paper-algorithm.md). a and b are the paper's cuts.
+// Algorithm 2, corrected (section 5 of docs/theory/paper-method.md). a and b are the paper's cuts.
 inline trimmed_stretch trim(const align_path& pi, visibility vis, double a, double b) {
   if (vis == visibility::axis) return {pi.first(), pi.last()};  // no sound cut exists in general
   const std::size_t k = pi.groups();

@@ -53,7 +53,7 @@ inline std::optional<framed_route> solve_in_frame(const ring& r, const std::opti
   const frame_input in(r, start, options.model);
   std::optional<not_monotone_error> not_x_monotone;
   for (const solver_case& row : solver_table()) {
-    if (row.method != method || row.model != options.model) continue;
+    if (row.method != method || !takes_model(row.model, options.model)) continue;
     if (!takes_start(row.start, start.has_value())) continue;
     if (allowed == rows_allowed::linear_only && row.default_max_steps != 0) continue;
     if (not_x_monotone && row.shape == polygon_class::x_monotone) continue;

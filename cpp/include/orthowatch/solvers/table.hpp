@@ -36,6 +36,9 @@ namespace orthowatch {
 // rightmost wall (Theorem 4). anywhere: any point on the boundary of P. any: none or anywhere.
 enum class start_kind { none, end_box, end_wall, anywhere, any };
 
+// The visibility models a row takes.
+enum class models { rect, axis, both };
+
 // The polygons a row takes, in the frame it is solved in.
 enum class polygon_class { x_monotone, path_polygon, x_monotone_or_path_polygon };
 
@@ -52,6 +55,14 @@ inline const char* start_kind_name(start_kind k) {
     case start_kind::any: break;
   }
   return "any";
+}
+
+inline const char* models_name(models m) {
+  return m == models::both ? "rect, axis" : m == models::rect ? "rect" : "axis";
+}
+
+inline bool takes_model(models m, visibility v) {
+  return m == models::both || (m == models::rect) == (v == visibility::rect);
 }
 
 inline const char* polygon_class_name(polygon_class c) {
@@ -102,14 +113,16 @@ class frame_input {
 // row's kind (end_box, end_wall); `max_steps` is the caller's step limit or the row's default.
 struct solver_case {
   algorithm method;
-  visibility model;
+  models model;
   start_kind start;
   polygon_class shape;
   const char* function;  // the engine, as namespace::name
   guarantee promise;
   const char* cost;
   std::size_t default_max_steps;  // 0: not step-limited
-  const char* basis;              // the result it rests on (docs/theory/)
+  std::size_t max_vertices;       // 0: no limit on the polygon's size
+  const char* basis;              // the result it rests on
+  const char* doc;                // where that is written down
   std::optional<route> (*run)(const frame_input&, std::size_t max_steps);
 };
 
@@ -150,55 +163,47 @@ inline std::optional<route> run_refinement(const frame_input&, std::size_t) { re
 
 }  // namespace detail
 
-inline constexpr std::size_t solver_count = 12;
+inline constexpr std::size_t solver_count = 9;
 
 // The table, in dispatch order: within one algorithm and model the first row that takes the
 // start and returns a route wins.
 inline const std::array<solver_case, solver_count>& solver_table() {
   using a = algorithm;
-  using v = visibility;
+  using v = models;
   using k = start_kind;
   using c = polygon_class;
   static const std::array<solver_case, solver_count> rows{{
       {a::optimal, v::rect, k::none, c::x_monotone, "optimal::rect_without_start",
-       guarantee::proven_optimal, "O(n)", 0, "Theorems 1 and 2",
-       &detail::run_rect_without_start},
+       guarantee::proven_optimal, "O(n)", 0, 0, "Theorems 1 and 2",
+       "docs/theory/chain-programme-linear.md", &detail::run_rect_without_start},
       {a::optimal, v::rect, k::end_box, c::x_monotone, "optimal::rect_start_in_end_box",
-       guarantee::proven_optimal, "O(n)", 0, "Theorem 3", &detail::run_rect_start_in_end_box},
+       guarantee::proven_optimal, "O(n)", 0, 0, "Theorem 3", "docs/theory/rect-start-in-box.md",
+       &detail::run_rect_start_in_end_box},
       {a::optimal, v::rect, k::anywhere, c::x_monotone, "optimal::rect_start_anywhere",
-       guarantee::proven_optimal, "exact A* search over every route; polynomial per set of "
-       "rectangles met", optimal::rect_start_anywhere_max_steps, "Theorem 9 (Lemmas 14, 15)",
-       &detail::run_rect_start_anywhere},
+       guarantee::proven_optimal, "A* over every route; finite, no polynomial bound proved",
+       optimal::rect_start_anywhere_max_steps, 0, "Theorem 9",
+       "docs/theory/rect-start-anywhere.md", &detail::run_rect_start_anywhere},
       {a::optimal, v::axis, k::none, c::x_monotone, "optimal::axis_without_start",
-       guarantee::proven_optimal, "exact staircase programme; polynomial",
-       optimal::axis_without_start_max_steps, "Theorem 7 (Theorem 6, Lemma 13)",
-       &detail::run_axis_without_start},
+       guarantee::proven_optimal, "exact staircase programme, polynomial",
+       optimal::axis_without_start_max_steps, 0, "Theorem 7",
+       "docs/theory/axis-float-programme.md", &detail::run_axis_without_start},
       {a::optimal, v::axis, k::end_wall, c::x_monotone, "optimal::axis_start_on_end_wall",
-       guarantee::proven_optimal, "O(n)", 0, "Theorem 4",
+       guarantee::proven_optimal, "O(n)", 0, 0, "Theorem 4", "docs/theory/axis-start-on-wall.md",
        &detail::run_axis_start_on_end_wall},
       {a::optimal, v::axis, k::anywhere, c::x_monotone, "optimal::axis_start_anywhere",
-       guarantee::proven_optimal, "exact A* search over every route; polynomial",
-       optimal::axis_start_anywhere_max_steps, "Theorem 8 (Lemmas 13, 15)",
-       &detail::run_axis_start_anywhere},
-      {a::paper, v::rect, k::any, c::x_monotone, "paper::x_monotone_route", guarantee::covering,
-       "O(n)", 0, "the seed paper, corrected", &detail::run_paper_x_monotone},
-      {a::paper, v::rect, k::any, c::path_polygon, "paper::path_polygon_route",
-       guarantee::covering, "O(n log n)", 0, "the seed paper's section IV, corrected",
-       &detail::run_paper_path_polygon},
-      {a::paper, v::axis, k::any, c::x_monotone, "paper::x_monotone_route", guarantee::covering,
-       "O(n)", 0, "the seed paper, corrected", &detail::run_paper_x_monotone},
-      {a::paper, v::axis, k::any, c::path_polygon, "paper::path_polygon_route",
-       guarantee::covering, "O(n log n)", 0, "the seed paper's section IV, corrected",
-       &detail::run_paper_path_polygon},
-      {a::heuristic, v::rect, k::any, c::x_monotone_or_path_polygon,
+       guarantee::proven_optimal, "A* over every route, polynomial",
+       optimal::axis_start_anywhere_max_steps, 0, "Theorem 8",
+       "docs/theory/axis-start-anywhere.md", &detail::run_axis_start_anywhere},
+      {a::paper, v::both, k::any, c::x_monotone, "paper::x_monotone_route", guarantee::covering,
+       "O(n)", 0, 0, "the seed paper, corrected", "docs/theory/paper-method.md",
+       &detail::run_paper_x_monotone},
+      {a::paper, v::both, k::any, c::path_polygon, "paper::path_polygon_route",
+       guarantee::covering, "O(n log n)", 0, 0, "the seed paper's section IV, corrected",
+       "docs/theory/paper-method.md", &detail::run_paper_path_polygon},
+      {a::heuristic, v::both, k::any, c::x_monotone_or_path_polygon,
        "heuristic::simplified_route", guarantee::covering,
-       "O(k (n + k) log(n + k)) per pass; at most 2000 vertices", 0,
-       "the paper's route, simplified while an exact coverage test allows",
-       &detail::run_refinement},
-      {a::heuristic, v::axis, k::any, c::x_monotone_or_path_polygon,
-       "heuristic::simplified_route", guarantee::covering,
-       "O(k (n + k) log(n + k)) per pass; at most 2000 vertices", 0,
-       "the paper's route, simplified while an exact coverage test allows",
+       "O((n + k) log(n + k)) per move tried", 0, heuristic::max_vertices,
+       "the paper's route, simplified while it covers", "docs/theory/heuristic.md",
        &detail::run_refinement},
   }};
   return rows;
@@ -213,7 +218,7 @@ inline bool takes_start(start_kind kind, bool has_start) {
 // The row of `method` and `model` for start kind `kind`.
 inline const solver_case& solver_row(algorithm method, visibility model, start_kind kind) {
   for (const solver_case& row : solver_table())
-    if (row.method == method && row.model == model && row.start == kind) return row;
+    if (row.method == method && takes_model(row.model, model) && row.start == kind) return row;
   throw std::logic_error("orthowatch: the solver table has no such row");
 }
 

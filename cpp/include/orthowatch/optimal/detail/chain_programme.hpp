@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// orthowatch — the chain programme of Theorem 2 (docs/optimal.md): the fewest bends, then the
+// orthowatch — the chain programme of Theorem 2 (docs/theory/): the fewest bends, then the
 // least vertical travel, of a staircase through a run of slabs, in O(1) per column.
 // window_staircase (Theorems 2 and 3) reads it at the last column; the "axis" wall solver
 // (axis_start_on_end_wall.hpp, Theorem 4) reads it at every column.
@@ -19,7 +19,7 @@
 namespace orthowatch {
 namespace detail {
 
-// The chain programme (docs/optimal.md, Theorem 2). Columns of the chain: 0 = {I_first},
+// The chain programme (docs/theory/chain-programme-linear.md, Theorem 2). Columns of the chain: 0 = {I_first},
 // 1..k = slabs first..first+k-1, k + 1 = {I_last}; a height change into a column costs 2 bends
 // (1 into column 1 and into {I_last}: the route starts or ends with the vertical) and its
 // vertical distance.

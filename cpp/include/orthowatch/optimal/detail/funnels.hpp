@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// orthowatch — the funnel ends A and B of an x-monotone polygon's slabs (docs/optimal.md,
+// orthowatch — the funnel ends A and B of an x-monotone polygon's slabs (docs/theory/,
 // Corollary 1), the vertical segment that is optimal when A >= B, and the mirror image in x that
 // turns every right-hand case into a left-hand one.
 #pragma once

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// orthowatch — the exact search over every route from a start (docs/optimal.md, Theorems 8 and
+// orthowatch — the exact search over every route from a start (docs/theory/, Theorems 8 and
 // 9), shared by the two visibility models.
 //
 // Lemma 3: some optimal route from s has its vertices on the grid of the polygon's coordinates
@@ -89,7 +89,7 @@ struct start_grid {
   }
 };
 
-// Lower bounds on what a route still needs from a state, ignoring coverage (docs/optimal.md,
+// Lower bounds on what a route still needs from a state, ignoring coverage (docs/theory/,
 // Lemma 15): A*'s heuristic for the search below. Bends: the rest of a route that must still
 // reach x = x[ib] covers [x, x[ib]] with *pieces*, maximal runs of horizontal moves at one
 // height joined by U-turns, each inside P; pieces are joined by vertical moves, two bends each.
@@ -586,12 +586,15 @@ std::optional<route> best_from_for_ends(const start_grid& g, const rest_bounds& 
 }
 
 // The best route from the start over every pair of ends a <= s.x <= b with a <= A and b >= B
-// (the slabs left of a and right of b must nest: Lemma 1); `coverage_for(ia, ib)` makes the
-// model's coverage test for the pair. The ends closest to the start come first: their routes
-// are short, and they bound the others.
+// (the slabs left of a and right of b must nest: Lemma 1), on the grid of Lemma 3, within
+// `max_steps` steps of `programme`; `coverage_for(g, budget, ia, ib)` makes the model's
+// coverage test for the pair. The ends closest to the start come first: their routes are
+// short, and they bound the others.
 template <class CoverageFor>
-route best_route_over_ends(const slabs& s, const start_grid& g, point start,
-                           step_budget& budget, CoverageFor&& coverage_for) {
+route best_route_over_ends(const slabs& s, point start, std::size_t max_steps,
+                           const step_limited_programme& programme, CoverageFor&& coverage_for) {
+  const start_grid g(s, start);
+  step_budget budget{max_steps, max_steps, &programme};
   const double A = s.x[left_funnel_end(s)], B = s.x[right_funnel_end(s)];
   const std::size_t is = g.x_index(start.x);
   const rest_bounds rest(g);
@@ -600,7 +603,7 @@ route best_route_over_ends(const slabs& s, const start_grid& g, point start,
     if (g.x[ia] > A) continue;
     for (std::size_t ib = is; ib < g.x.size(); ++ib) {
       if (g.x[ib] < B) continue;
-      auto coverage = coverage_for(ia, ib);
+      auto coverage = coverage_for(g, budget, ia, ib);
       std::optional<route> found =
           best_from_for_ends(g, rest, ia, ib, start, coverage, best, budget);
       if (found && (!best || better(*found, *best))) best = std::move(found);

@@ -16,6 +16,7 @@ namespace detail {
 // What a programme is, for its step-limit error.
 struct step_limited_programme {
   const char* what;     // "under visibility 'axis' without a start point runs ..."
+  const char* doc;      // its proof, in docs/theory/
   const char* theorem;  // "Theorem 7"
   const char* counted;  // what a step is
   const char* instead;  // the cheaper cases to suggest
@@ -23,19 +24,22 @@ struct step_limited_programme {
 
 inline constexpr step_limited_programme axis_without_start_limit{
     "under visibility 'axis' without a start point runs an exact polynomial programme",
-    "Theorem 7", "states settled, boundaries scanned", "or a start point on an end wall"};
+    "docs/theory/axis-float-programme.md", "Theorem 7", "states settled, boundaries scanned",
+    "or a start point on an end wall"};
 inline constexpr step_limited_programme axis_start_anywhere_limit{
     "under visibility 'axis' from a start point off the end walls runs an exact polynomial "
     "programme",
-    "Theorem 8", "states reached", "or a start point on an end wall"};
+    "docs/theory/axis-start-anywhere.md", "Theorem 8", "states reached",
+    "or a start point on an end wall"};
 inline constexpr step_limited_programme rect_start_anywhere_limit{
     "under visibility 'rect' from a start point that sees neither side of P runs an exact search "
     "over every route",
-    "Theorem 9", "states reached", "or a start point in U_L or U_R (Theorem 3)"};
+    "docs/theory/rect-start-anywhere.md", "Theorem 9", "states reached",
+    "or a start point in U_L or U_R (Theorem 3)"};
 
 [[noreturn]] inline void throw_step_limit(const step_limited_programme& p, std::size_t limit) {
   throw invalid_argument_error(std::string("algorithm 'optimal' ") + p.what +
-                               " (docs/optimal.md, " + p.theorem +
+                               " (" + p.doc + ", " + p.theorem +
                                "); this polygon needs more than its limit of " +
                                std::to_string(limit) + " steps (" + p.counted +
                                "): raise it (max_steps), or use algorithm 'heuristic' or "

@@ -5,9 +5,14 @@ An autouse fixture wraps ``orthowatch.solve``: each route it returns during a te
 VERIFY_LIMIT vertices (larger ones, used only by the reference comparisons, would make the suite
 slow; their routes equal the reference's, which is checked on the small ones). A route that does
 not cover fails the test that produced it.
+
+Every test is also marked with its folder's layer (``api``, ``solvers``, ``oracles``, ``theory``;
+registered in pyproject.toml), so that ``pytest -m theory`` runs one layer; see README.md.
 """
 
 from __future__ import annotations
+
+from pathlib import Path
 
 import pytest
 
@@ -15,6 +20,16 @@ import orthowatch
 import orthowatch._api
 
 VERIFY_LIMIT = 20_000
+LAYERS = ("api", "solvers", "oracles", "theory")
+TESTS = Path(__file__).resolve().parent
+
+
+@pytest.hookimpl(tryfirst=True)  # before -m deselects
+def pytest_collection_modifyitems(items):
+    for item in items:
+        path = Path(item.path).resolve()
+        if TESTS in path.parents and path.relative_to(TESTS).parts[0] in LAYERS:
+            item.add_marker(path.relative_to(TESTS).parts[0])
 
 
 @pytest.fixture(autouse=True)

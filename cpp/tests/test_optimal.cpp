@@ -1,9 +1,9 @@
 // algorithm::optimal (orthowatch/optimal.hpp): the examples, worked out by hand with
-// docs/theory/rect-float-two-windows.md, Corollary 1; random chains against the plain programme over every height,
-// without a start and from the end walls (Theorem 3); "axis" from the end walls (Theorem 4),
-// without a start (Theorem 7) and from other starts (Theorem 8); "rect" from starts in neither of
-// Theorem 3's boxes (Theorem 9); the consistency of their A* bounds (Lemma 15); the default
-// algorithm; coverage checked with covers.hpp; the refused inputs.
+// docs/theory/rect-float-two-windows.md, Corollary 1; random chains against the plain programme
+// over every height, without a start and from the end walls (Theorem 3); "axis" from the end walls
+// (Theorem 4), without a start (Theorem 7) and from other starts (Theorem 8); "rect" from starts in
+// neither of Theorem 3's boxes (Theorem 9); the consistency of their A* bounds (Lemma 15); the
+// default algorithm; coverage checked with covers.hpp; the refused inputs.
 //
 // The chain programme asserts Theorem 2's claims (ii) and (iii) as it goes: keep them on here.
 #undef NDEBUG

@@ -48,6 +48,9 @@ from typing import Callable, Dict, Iterator, List, Optional, Tuple
 
 import numpy as np
 
+from ._api import Visibility
+from ._generate import Kind
+
 DEFAULT_SIZES = [10**3, 10**4, 10**5, 10**6, 10**7]
 REFERENCE_LIMIT = 10**5
 
@@ -65,7 +68,7 @@ def _even_vertex_count(n: int) -> int:
     return max(6, n - (n % 2))
 
 
-def measure_one(n: int, repeat: int, visibility: str = "rect") -> Dict[str, float]:
+def measure_one(n: int, repeat: int, visibility: Visibility = "rect") -> Dict[str, float]:
     """Measures one size in this process."""
     from . import _core, reference, solve
     from ._generate import generate
@@ -138,7 +141,8 @@ def path_table(sizes: List[int], repeat: int) -> None:
           "repeats")
     print(f"{'kind':>7} {'n':>9} {'model':>6} {'route pts':>10} {'x ms':>9} {'ns/vertex':>10} "
           f"{'auto ms':>9} {'auto frame':>10}")
-    for kind, step in (("snake", 4), ("spiral", 2)):
+    kinds: Tuple[Tuple[Kind, int], ...] = (("snake", 4), ("spiral", 2))
+    for kind, step in kinds:
         for n in sizes:
             vertices = np.ascontiguousarray(generate(n - n % step, kind=kind, seed=n), np.float64)
             for model in ("rect", "axis"):

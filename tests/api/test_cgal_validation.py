@@ -15,9 +15,7 @@ So after removing repeats, "orthowatch accepts" must be exactly "CGAL says simpl
 
 from __future__ import annotations
 
-import os
 import random
-import sys
 from fractions import Fraction as Fr
 
 import numpy as np
@@ -26,9 +24,7 @@ import orthowatch
 from orthowatch import InvalidPolygonError, NotMonotoneError
 from orthowatch import _core, _verify
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-
-from polyominoes import random_polyomino, snake, trace, valid_polyomino  # noqa: E402
+from tests.oracles.polyominoes import random_polyomino, snake, trace, valid_polyomino
 
 
 def dedupe(ring):

@@ -13,14 +13,13 @@ import pytest
 
 import orthowatch
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from shapes import NEITHER  # noqa: E402
+from tests.support.shapes import NEITHER
 
 U = [[0, 0], [3, 0], [3, 3], [2, 3], [2, 1], [1, 1], [1, 3], [0, 3]]
 E_RIGHT = [[0, 0], [3, 0], [3, 1], [1, 1], [1, 2], [3, 2], [3, 3], [1, 3], [1, 4], [3, 4],
            [3, 5], [0, 5]]
 C_RIGHT = [[0, 0], [3, 0], [3, 1], [1, 1], [1, 2], [3, 2], [3, 3], [0, 3]]
-# Routes of U, worked out from docs/paper-algorithm.md: slabs [0,1]x[0,3], [1,2]x[0,1],
+# Routes of U, worked out from docs/theory/paper-method.md: slabs [0,1]x[0,3], [1,2]x[0,1],
 # [2,3]x[0,3] form one group with corridor [0, 1], so y_1 = M_1 = 1 and Pi = (0,1), (3,1).
 #   "rect": left cut a = x_1 = 1 (hi_0 = 3 >= hi_1), right cut b = x_2 = 2 (hi_2 = 3 >= hi_1):
 #           route (1,1), (2,1).
@@ -60,7 +59,8 @@ def parse_json_output(proc: subprocess.CompletedProcess) -> dict:
     assert len(lines) == 1, proc.stdout  # one JSON object, one line
     obj = json.loads(lines[0])
     assert isinstance(obj, dict)
-    assert set(obj) == {"route", "bends", "length", "visibility", "algorithm", "orientation"}
+    assert set(obj) == {"route", "bends", "length", "visibility", "algorithm", "orientation",
+                        "solver", "proven_optimal"}
     return obj
 
 
@@ -74,6 +74,7 @@ def assert_matches_solve(obj: dict, polygon, **kw) -> None:
     assert obj["length"] == r.length
     assert obj["visibility"] == r.visibility == kw.get("visibility", "rect")
     assert obj["algorithm"] == r.algorithm == kw.get("algorithm", "optimal")
+    assert obj["solver"] == r.solver and obj["proven_optimal"] is r.proven_optimal
 
 
 # ---------------------------------------------------------------------------------------------

@@ -3,7 +3,7 @@ exported target orthowatch::orthowatch carries the headers, and the version file
 incompatible requests.
 
 The top-level project is configured and installed into a temporary prefix (with the C++ unit
-tests off), then tests/cmake_consumer is configured against that prefix only, built, and run.
+tests off), then tests/api/cmake_consumer is configured against that prefix only, built, and run.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pytest
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 CONSUMER = Path(__file__).resolve().parent / "cmake_consumer"
 FIND_LINE = "find_package(orthowatch 0.1 REQUIRED)"
 
@@ -65,14 +65,30 @@ def prefix(tmp_path_factory) -> Path:
 
 
 def test_install_layout(prefix):
-    assert (prefix / "include" / "orthowatch" / "orthowatch.hpp").is_file()
-    assert (prefix / "include" / "orthowatch" / "detail").is_dir()
+    include = prefix / "include" / "orthowatch"
+    assert (include / "orthowatch.hpp").is_file()
+    assert (include / "version.hpp").is_file()  # generated from the CMake project version
+    for folder in ("core", "decompose", "coverage", "paper", "heuristic", "optimal", "solvers"):
+        assert (include / folder).is_dir(), folder
+    assert (include / "optimal" / "detail").is_dir()
     configs = sorted(prefix.glob("*/cmake/orthowatch/orthowatchConfig.cmake"))
     assert len(configs) == 1, configs
     cmake_dir = configs[0].parent
     for name in ("orthowatchConfigVersion.cmake", "orthowatchTargets.cmake"):
         assert (cmake_dir / name).is_file()
     assert 'PACKAGE_VERSION "0.1.0"' in (cmake_dir / "orthowatchConfigVersion.cmake").read_text()
+
+
+def test_the_gpl_verifier_installs_only_with_cgal(prefix, tmp_path):
+    """The default install carries verify.hpp (GPL); an MIT-only install carries no GPL file."""
+    assert (prefix / "include" / "orthowatch" / "verify.hpp").is_file()
+    build, mit_only = tmp_path / "build", tmp_path / "prefix"
+    _check(["cmake", "-S", REPO, "-B", build, "-DORTHOWATCH_BUILD_TESTS=OFF",
+            "-DORTHOWATCH_WITH_CGAL=OFF", f"-DCMAKE_INSTALL_PREFIX={mit_only}"])
+    _check(["cmake", "--install", build])
+    headers = sorted((mit_only / "include").rglob("*.hpp"))
+    assert len(headers) > 30 and not [h for h in headers if h.name == "verify.hpp"]
+    assert all(h.read_text().startswith("// SPDX-License-Identifier: MIT") for h in headers)
 
 
 def test_consumer_builds_and_runs(prefix, tmp_path):

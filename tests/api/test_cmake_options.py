@@ -14,7 +14,7 @@ import pytest
 
 import orthowatch
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 
 
 def _configure(build: Path, *options: str) -> subprocess.CompletedProcess:

@@ -26,9 +26,7 @@ Both are checked on hand cases first, then against each other and against orthow
 
 from __future__ import annotations
 
-import os
 import random
-import sys
 from fractions import Fraction as Fr
 
 import numpy as np
@@ -38,9 +36,7 @@ import orthowatch
 from orthowatch import InvalidPolygonError
 from orthowatch import _core, _verify
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-
-from polyominoes import (  # noqa: E402
+from tests.oracles.polyominoes import (
     cells_of_ring, random_polyomino, snake, trace, valid_polyomino)
 
 # ------------------------------------------------------------------------------ brute forces

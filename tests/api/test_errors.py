@@ -7,9 +7,6 @@ caller's input (docs/definitions.md, "How orthowatch applies them").
 
 from __future__ import annotations
 
-import os
-import sys
-
 import numpy as np
 import pytest
 import shapely.geometry as sg
@@ -27,9 +24,8 @@ from orthowatch import (
     reference,
 )
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from brute_coverage import covers  # noqa: E402  (independent exact checker, no orthowatch code)
-from shapes import NEITHER  # noqa: E402
+from tests.oracles.brute_coverage import covers  # independent exact checker, no orthowatch code
+from tests.support.shapes import NEITHER
 
 U = [(0, 0), (3, 0), (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)]
 NAN, INF = float("nan"), float("inf")

@@ -6,7 +6,6 @@ orthowatch is used for it).
 
 from __future__ import annotations
 
-
 import numpy as np
 import pytest
 

@@ -1,7 +1,7 @@
 """Input forms, exactness, zero-copy, GIL release and the Route object of orthowatch.solve.
 
 Every accepted input form must give the same route as the (n, 2) float64 array of the same
-vertices. Routes asserted literally are worked out from docs/paper-algorithm.md in comments.
+vertices. Routes asserted literally are worked out from docs/theory/paper-method.md in comments.
 """
 
 from __future__ import annotations
@@ -20,7 +20,8 @@ from shapely.geometry.polygon import orient
 
 import orthowatch
 from orthowatch import InvalidArgumentError, InvalidPolygonError, Route
-from paper_solve import paper_solve
+
+from tests.support.paper_solve import paper_solve
 
 # The U polygon of the README, and its route by the paper's method (algorithm="paper").
 # Distinct x: 0 < 1 < 2 < 3, so m = 3 slabs:

@@ -1,4 +1,4 @@
-"""orientation="auto" | "x" | "y" (docs/paper-algorithm.md section 8).
+"""orientation="auto" | "x" | "y" (docs/theory/paper-method.md section 8).
 
 "y" must be the mirror image of "x" on the swapped polygon; "auto" must return the better of the
 frames that apply (fewer bends, then shorter, x on a tie) and say which; the independent
@@ -8,8 +8,6 @@ verifier (conftest.py) and here by the brute-force checker on small polygons.
 
 from __future__ import annotations
 
-import os
-import sys
 from fractions import Fraction
 
 import numpy as np
@@ -18,10 +16,9 @@ import pytest
 import orthowatch
 from orthowatch import reference
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from brute_coverage import covers  # noqa: E402
-from paper_solve import paper_solve  # noqa: E402
-from shapes import NEITHER, PLUS, STAIR, U_POLY, Z_POLY  # noqa: E402
+from tests.oracles.brute_coverage import covers
+from tests.support.paper_solve import paper_solve
+from tests.support.shapes import NEITHER, PLUS, STAIR, U_POLY, Z_POLY
 
 MODELS = ("rect", "axis")
 
@@ -54,7 +51,7 @@ def small_polygons():
 def test_z_under_axis_is_one_vertical_segment_in_the_y_frame():
     # Swapped, Z has slabs [0,1]x[0,2], [1,2]x[1,2], [2,3]x[1,3]: one group with corridor [1,2],
     # y = M_1 = 2, no trimming under "axis": the segment (0,2)-(3,2), i.e. (2,0)-(2,3) back in
-    # the caller's frame. 0 bends beat the x frame's 2 (docs/paper-notes.md note 7).
+    # the caller's frame. 0 bends beat the x frame's 2 (docs/theory/paper-errata.md note 7).
     r = paper_solve(Z_POLY, visibility="axis")
     assert r.orientation == "y"
     assert r.points.tolist() == [[2, 0], [2, 3]] and r.bends == 0 and r.length == 3

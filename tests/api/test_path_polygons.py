@@ -10,7 +10,8 @@ import pytest
 
 import orthowatch
 from orthowatch import NotPathPolygonError
-from polyominoes import random_polyomino, snake, trace, valid_polyomino
+
+from tests.oracles.polyominoes import random_polyomino, snake, trace, valid_polyomino
 
 U = [(0, 0), (3, 0), (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)]
 # Two corridors [0,10]x[0,1] and [0,10]x[2,3] joined at the right by [9,10]x[1,2]: not x-monotone.

@@ -1,5 +1,5 @@
 """orthowatch.verify on any simple orthogonal polygon: cross-checked with the independent brute
-force tests/brute_coverage.py on random (polygon, route) pairs, every non-covering answer checked
+force tests/oracles/brute_coverage.py on random (polygon, route) pairs, every non-covering answer checked
 point by point with an exact visibility test written here from docs/definitions.md, hand cases
 with worked-out answers, errors and input forms.
 """
@@ -9,7 +9,6 @@ from __future__ import annotations
 import bisect
 import json
 import math
-import os
 import random
 import subprocess
 import sys
@@ -30,10 +29,8 @@ from orthowatch import (
     Route,
 )
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-
-import brute_coverage  # noqa: E402
-from polyominoes import (  # noqa: E402
+from tests.oracles import brute_coverage
+from tests.oracles.polyominoes import (
     cells_of_ring, point_in_polygon, random_polyomino, snake, trace, valid_polyomino)
 
 RECT = [(0, 0), (3, 0), (3, 1), (0, 1)]

@@ -9,9 +9,10 @@ from fractions import Fraction
 import numpy as np
 import pytest
 
-import brute_coverage
 import orthowatch
 from orthowatch import _verify
+
+from tests.oracles import brute_coverage
 
 
 def _answer(polygon, route, visibility, cells_per_strip):

@@ -121,10 +121,7 @@ from fractions import Fraction
 
 import numpy as np
 
-try:  # imported as part of the tests package or with tests/ on sys.path
-    from brute_coverage import _check_simple, _normalise_polygon, _points  # type: ignore
-except ImportError:  # pragma: no cover
-    from .brute_coverage import _check_simple, _normalise_polygon, _points  # type: ignore
+from tests.oracles.brute_coverage import _check_simple, _normalise_polygon, _points
 
 __all__ = ["optimum", "candidate_coordinates", "route_bends", "route_length"]
 

@@ -1,4 +1,4 @@
-"""Tests of the brute-force coverage checker tests/brute_coverage.py.
+"""Tests of the brute-force coverage checker tests/oracles/brute_coverage.py.
 
 Every expected answer is worked out by hand in the test (comments give the reasoning) or by an
 independent slow oracle on a fine rational sample grid.  orthowatch is deliberately not imported.
@@ -6,19 +6,15 @@ independent slow oracle on a fine rational sample grid.  orthowatch is deliberat
 
 from __future__ import annotations
 
-import os
 import random
-import sys
 from fractions import Fraction as Fr
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-
-from brute_coverage import covers, route_inside, uncovered_witness  # noqa: E402
-from shapes import COMB, PLUS, RECT, STAIR, U_POLY, Z_POLY  # noqa: E402
-from polyominoes import point_in_polygon, random_polyomino, trace, valid_polyomino  # noqa: E402
+from tests.oracles.brute_coverage import covers, route_inside, uncovered_witness
+from tests.oracles.polyominoes import point_in_polygon, random_polyomino, trace, valid_polyomino
+from tests.support.shapes import COMB, PLUS, RECT, STAIR, U_POLY, Z_POLY
 
 
 

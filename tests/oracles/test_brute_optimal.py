@@ -1,4 +1,4 @@
-"""Tests of the exact brute-force optimum tests/brute_optimal.py.
+"""Tests of the exact brute-force optimum tests/oracles/brute_optimal.py.
 
 Expected optima of the hand examples are worked out in comments (a lower bound from two points
 of P that force the route's extent, and a route meeting it).  Every returned route is checked
@@ -6,27 +6,23 @@ with the independent coverage checker brute_coverage.covers; the search itself i
 against a naive enumeration of all vertex sequences on the candidate grid, against the search
 restricted to polygon coordinates (route-facts.md fact 2), and for invariance under mirroring
 and reversing the vertex order.  The solver is never imported: the polygons come from a small
-generator here, from tests/polyominoes.py and (in the sweep) from orthowatch.generate.
+generator here, from tests/oracles/polyominoes.py and (in the sweep) from orthowatch.generate.
 """
 
 from __future__ import annotations
 
 import logging
-import os
 import random
-import sys
 import time
 from fractions import Fraction as Fr
 
 import pytest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-
-import brute_optimal as bo  # noqa: E402
-from brute_coverage import covers, route_inside  # noqa: E402
-from brute_optimal import optimum, route_bends, route_length  # noqa: E402
-from shapes import COMB, PLUS, RECT, STAIR, Z_POLY  # noqa: E402
-from polyominoes import random_polyomino, trace, valid_polyomino  # noqa: E402
+from tests.oracles import brute_optimal as bo
+from tests.oracles.brute_coverage import covers, route_inside
+from tests.oracles.brute_optimal import optimum, route_bends, route_length
+from tests.oracles.polyominoes import random_polyomino, trace, valid_polyomino
+from tests.support.shapes import COMB, PLUS, RECT, STAIR, Z_POLY
 
 log = logging.getLogger(__name__)
 
@@ -426,8 +422,8 @@ def test_sweep_generated_polygons():
     """orthowatch.generate polygons (1..8 slabs; 2000 in the full run), both models, float and
     four fixed starts (vertices, an edge midpoint, a quarter point): every optimum covers, a
     fixed start never beats the float optimum, and dropping the midpoints changes nothing."""
-    from sweep import boundary_starts as sweep_starts
-    from sweep import seeds, small_polygon
+    from tests.support.sweep import boundary_starts as sweep_starts
+    from tests.support.sweep import seeds, small_polygon
 
     for seed in seeds(sample=60, full=2000):
         P = small_polygon(10_000 + seed)

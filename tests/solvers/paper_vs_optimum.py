@@ -1,6 +1,6 @@
 """Compare the paper's route with the exact optimum (float variant, both visibility models).
 
-Usage: ``python tests/paper_vs_optimum.py [N] [--seed0 S]``
+Usage, from the repository root: ``python -m tests.solvers.paper_vs_optimum [N] [--seed0 S]``
 
 Polygon i (i = 0..N-1) is ``orthowatch.generate(slabs=1 + i % 8, seed=S + i)``.  For each model
 the paper's route ``orthowatch.solve(P, visibility=m, algorithm="paper")`` (bends, exact length
@@ -14,17 +14,15 @@ does not cover or has fewer bends than the optimum is listed (that would be a bu
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 import time
 from collections import Counter, defaultdict
 from fractions import Fraction
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import orthowatch
 
-import orthowatch  # noqa: E402
-from brute_coverage import covers  # noqa: E402
-from brute_optimal import optimum  # noqa: E402
+from tests.oracles.brute_coverage import covers
+from tests.oracles.brute_optimal import optimum
 
 
 def exact_length(points) -> Fraction:

@@ -1,4 +1,4 @@
-"""Theorem 5 of docs/optimal.md: in the float variant the fewest bends are the same under "axis"
+"""Theorem 5 of docs/theory/: in the float variant the fewest bends are the same under "axis"
 as under "rect".
 
 - At least as many under "axis": a route that covers under "axis" covers under "rect".
@@ -16,22 +16,19 @@ sweep: 3,000 of each.
 
 from __future__ import annotations
 
-import os
-import sys
 from fractions import Fraction
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import orthowatch
 
-import orthowatch  # noqa: E402
-from brute_coverage import covers  # noqa: E402
-from brute_optimal import optimum, route_bends  # noqa: E402
-from columns import column_polygon  # noqa: E402
-from end_constraints import as_fraction_ring, columns, inside  # noqa: E402
-from normal_form import funnel_ends, simplify  # noqa: E402
-from sweep import FULL  # noqa: E402
+from tests.oracles.brute_coverage import covers
+from tests.oracles.brute_optimal import optimum, route_bends
+from tests.support.columns import column_polygon
+from tests.support.sweep import FULL
+from tests.theory.end_constraints import as_fraction_ring, columns, inside
+from tests.theory.normal_form import funnel_ends, simplify
 
 N_POLYGONS = 3000 if FULL else 600
 

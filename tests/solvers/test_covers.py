@@ -8,20 +8,17 @@ shifted (often not covering). Both verdicts must occur often.
 
 from __future__ import annotations
 
-import os
 import random
-import sys
 
 import numpy as np
 import pytest
 
 import orthowatch
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from brute_coverage import covers, route_inside  # noqa: E402
-from end_constraints import as_fraction_ring, columns  # noqa: E402
-from sweep import FULL  # noqa: E402
-from test_end_constraints import random_route  # noqa: E402
+from tests.oracles.brute_coverage import covers, route_inside
+from tests.support.sweep import FULL
+from tests.theory.end_constraints import as_fraction_ring, columns
+from tests.theory.random_routes import random_short_route as random_route
 
 MODELS = ("rect", "axis")
 

@@ -1,4 +1,4 @@
-"""algorithm="heuristic" (cpp/include/orthowatch/heuristic.hpp, docs/heuristic.md).
+"""algorithm="heuristic" (cpp/include/orthowatch/heuristic.hpp, docs/theory/heuristic.md).
 
 Best effort, measured: on 500 small path polygons that are not x-monotone and on 400 x-monotone
 polygons per model, the heuristic route must cover (brute force here, CGAL in the conftest
@@ -10,9 +10,7 @@ paper is asserted. Fixed variant: the start is kept and the route covers.
 from __future__ import annotations
 
 import logging
-import os
 import random
-import sys
 from collections import Counter
 from fractions import Fraction
 
@@ -20,11 +18,10 @@ import pytest
 
 import orthowatch
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import brute_coverage  # noqa: E402
-from brute_optimal import optimum  # noqa: E402
-from shapes import Z_POLY  # noqa: E402
-from test_path_solve import POLYGONS as PATH_POLYGONS  # noqa: E402
+from tests.oracles import brute_coverage
+from tests.oracles.brute_optimal import optimum
+from tests.solvers.path_cases import POLYGONS as PATH_POLYGONS
+from tests.support.shapes import Z_POLY
 
 log = logging.getLogger(__name__)
 MODELS = ("rect", "axis")
@@ -68,7 +65,7 @@ def compare_with_optimum(polygons, visibility, label):
 @pytest.mark.parametrize("visibility", MODELS)
 def test_path_polygons_against_the_optimum(visibility):
     paper, heur = compare_with_optimum(PATH_POLYGONS, visibility, "path polygons")
-    # measured: the heuristic removes most of the paper's excess (docs/heuristic.md)
+    # measured: the heuristic removes most of the paper's excess (docs/theory/heuristic.md)
     total = lambda c: sum(k * v for k, v in c.items())  # noqa: E731
     assert total(heur) * 2 < total(paper)
 
@@ -97,7 +94,7 @@ def test_fixed_variant_keeps_the_start_and_covers(visibility):
 
 def test_z_under_rect_reaches_the_optimum_from_the_x_frame():
     # The paper's x-frame route (1,1),(2,1),(2,2): dropping (1,1) leaves {2} x [1,2], which sees
-    # the bottom bar's column through (2,1) and the top bar through (2,2) (docs/optimal.md,
+    # the bottom bar's column through (2,1) and the top bar through (2,2) (docs/theory/,
     # Lemma 1): 0 bends, length 1, the optimum.
     r = orthowatch.solve(Z_POLY, algorithm="heuristic", orientation="x")
     assert r.points.tolist() == [[2, 1], [2, 2]]

@@ -1,9 +1,9 @@
-"""algorithm="optimal" ("rect", float variant; docs/optimal.md, Theorems 1 and 2, Corollary 1).
+"""algorithm="optimal" ("rect", float variant; docs/theory/, Theorems 1 and 2, Corollary 1).
 
-- Against the exact brute force (tests/brute_optimal.py, which searches every route): equal
+- Against the exact brute force (tests/oracles/brute_optimal.py, which searches every route): equal
   bends and exactly equal length on 2,000 generated polygons of 1-8 slabs (3,000 of 1-10 slabs in
   the full sweep).
-- Against the pure-Python reference of the reduced problem (tests/normal_form.py, a Dijkstra on
+- Against the pure-Python reference of the reduced problem (tests/theory/normal_form.py, a Dijkstra on
   Fractions, written independently of optimal.hpp's programme) on larger polygons, on polygons
   made from random chains of columns, in both frames.
 - Never worse than the paper's or the heuristic's route.
@@ -14,7 +14,6 @@ autouse fixture in conftest.py).
 from __future__ import annotations
 
 import json
-import os
 import random
 import subprocess
 import sys
@@ -23,15 +22,14 @@ from fractions import Fraction
 import numpy as np
 import pytest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import orthowatch
 
-import orthowatch  # noqa: E402
-from brute_coverage import covers  # noqa: E402
-from brute_optimal import optimum  # noqa: E402
-from chain_structure import random_chain  # noqa: E402
-from end_constraints import as_fraction_ring  # noqa: E402
-from normal_form import optimal_rect_float  # noqa: E402
-from sweep import FULL  # noqa: E402
+from tests.oracles.brute_coverage import covers
+from tests.oracles.brute_optimal import optimum
+from tests.support.sweep import FULL
+from tests.theory.chain_structure import random_chain
+from tests.theory.end_constraints import as_fraction_ring
+from tests.theory.normal_form import optimal_rect_float
 
 N_POLYGONS = 3000 if FULL else 2000
 

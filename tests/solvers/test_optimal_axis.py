@@ -1,16 +1,16 @@
-"""algorithm="optimal" under "axis" from a start on an end wall (docs/optimal.md, Theorem 4).
+"""algorithm="optimal" under "axis" from a start on an end wall (docs/theory/axis-start-on-wall.md, Theorem 4).
 
 Lemma 7: from a start s on the leftmost wall some optimal route is a staircase going right.
 Theorem 4: the best one is a chain route with one of two tails, which the C++ core
 (optimal_axis.hpp) reads off Theorem 2's entries in O(n). A start on the rightmost wall is the
-mirror image. Other starts are Theorem 8's (tests/test_optimal_axis_start.py), and "axis"
-without a start is Theorem 7's (tests/test_optimal_axis_float.py).
+mirror image. Other starts are Theorem 8's (tests/solvers/test_optimal_axis_start.py), and "axis"
+without a start is Theorem 7's (tests/solvers/test_optimal_axis_float.py).
 
-- Against the exact brute force (tests/brute_optimal.py, which searches every route from s):
+- Against the exact brute force (tests/oracles/brute_optimal.py, which searches every route from s):
   equal bends and exactly equal length, the route starting at s and covering (brute_coverage,
   independent of the solver), at the two corners, the midpoint and a quarter point of both walls
   of 2,000 generated polygons of 1-8 slabs (3,000 of 1-10 slabs in the full sweep).
-- Against tests/wall_tail.py (Theorem 4's candidates priced by a plain programme over every
+- Against tests/theory/wall_tail.py (Theorem 4's candidates priced by a plain programme over every
   height, in Python) on larger polygons, and in the y frame.
 - Never worse than the paper's or the heuristic's route from the same start.
 Every route is also checked by the exact CGAL verifier (conftest.py).
@@ -19,21 +19,19 @@ Every route is also checked by the exact CGAL verifier (conftest.py).
 from __future__ import annotations
 
 import json
-import os
 import subprocess
 import sys
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import orthowatch
 
-import orthowatch  # noqa: E402
-from brute_coverage import covers  # noqa: E402
-from brute_optimal import optimum  # noqa: E402
-from end_constraints import as_fraction_ring  # noqa: E402
-from sweep import FULL, boundary_starts, exact_length, remapped  # noqa: E402
-from wall_tail import best_from_wall_by_tails  # noqa: E402
+from tests.oracles.brute_coverage import covers
+from tests.oracles.brute_optimal import optimum
+from tests.support.sweep import FULL, boundary_starts, exact_length, remapped
+from tests.theory.end_constraints import as_fraction_ring
+from tests.theory.wall_tail import best_from_wall_by_tails
 
 N_POLYGONS = 3000 if FULL else 2000
 
@@ -50,17 +48,8 @@ def wall_points(P):
     return out
 
 
-def on_a_wall(P, s):
-    x = P[:, 0]
-    for wall in (x.min(), x.max()):
-        ys = P[x == wall, 1]
-        if s[0] == wall and ys.min() <= s[1] <= ys.max():
-            return True
-    return False
-
-
 def reference_cost(P, s):
-    """Theorem 4 priced by tests/wall_tail.py; the rightmost wall by reflecting P in x."""
+    """Theorem 4 priced by tests/theory/wall_tail.py; the rightmost wall by reflecting P in x."""
     if s[0] == P[:, 0].min():
         return best_from_wall_by_tails(as_fraction_ring(P.tolist()), s)
     mirrored = (np.asarray(P) * [-1, 1]).tolist()

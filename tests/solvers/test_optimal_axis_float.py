@@ -1,15 +1,15 @@
-"""algorithm="optimal" under "axis" without a start (docs/optimal.md, Theorem 7).
+"""algorithm="optimal" under "axis" without a start (docs/theory/axis-float-programme.md, Theorem 7).
 
 Theorem 6 (every optimum is an x-monotone staircase) and Lemma 13 (a route covers iff it meets
 four watch segments) make the optimum a shortest path over (boundary, height, segments met, last
 move) per pair of ends; the C++ core (optimal_axis_float.hpp) searches it.
 
-- Against the exact brute force (tests/brute_optimal.py, which searches every route): equal
+- Against the exact brute force (tests/oracles/brute_optimal.py, which searches every route): equal
   bends and exactly equal length, and the route covers (brute_coverage, independent of the
   solver), on 2,000 generated polygons of 1-8 slabs, 300 column polygons and 300 two-sided
   polygons (3,000, 1,000 and 1,000 of them in the full sweep).
-- Against the Python programmes on larger polygons: tests/extreme_visits.py (Theorem 7 in
-  Fractions) and tests/staircase_dp.py (built on Lemma 2, not on Lemma 13).
+- Against the Python programmes on larger polygons: tests/theory/extreme_visits.py (Theorem 7 in
+  Fractions) and tests/theory/staircase_dp.py (built on Lemma 2, not on Lemma 13).
 - In the y frame, at extreme magnitudes (exact_sum's exact path), with non-integer
   coordinates, and never worse than the paper's or the heuristic's route.
 - The state limit: a polygon beyond it is refused, with the limit in the message.
@@ -19,22 +19,20 @@ Every route is also checked by the exact CGAL verifier (conftest.py).
 from __future__ import annotations
 
 import json
-import os
 import subprocess
 import sys
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import orthowatch
 
-import orthowatch  # noqa: E402
-from brute_coverage import covers  # noqa: E402
-from brute_optimal import optimum  # noqa: E402
-from columns import column_polygon, two_sided_polygon  # noqa: E402
-from extreme_visits import best_staircase_by_extremes  # noqa: E402
-from staircase_dp import best_staircase_axis  # noqa: E402
-from sweep import FULL, exact_length, remapped  # noqa: E402
+from tests.oracles.brute_coverage import covers
+from tests.oracles.brute_optimal import optimum
+from tests.support.columns import column_polygon, two_sided_polygon
+from tests.support.sweep import FULL, exact_length, remapped
+from tests.theory.extreme_visits import best_staircase_by_extremes
+from tests.theory.staircase_dp import best_staircase_axis
 
 N_GENERATED = 3000 if FULL else 2000
 N_COLUMNS = 1000 if FULL else 300

@@ -1,38 +1,34 @@
-"""algorithm="optimal" under "axis" from any start (docs/optimal.md, Theorem 8).
+"""algorithm="optimal" under "axis" from any start (docs/theory/axis-start-anywhere.md, Theorem 8).
 
-Starts on an end wall have Theorem 4's solver (tests/test_optimal_axis.py). Every other start is
+Starts on an end wall have Theorem 4's solver (tests/solvers/test_optimal_axis.py). Every other start is
 solved by a search over every route on the grid of Lemma 3, with Lemma 13's four watch segments
 as the coverage test (optimal_axis_start.hpp); nothing about the route's shape is assumed.
 
-- Against the exact brute force (tests/brute_optimal.py): equal bends and exactly equal length,
+- Against the exact brute force (tests/oracles/brute_optimal.py): equal bends and exactly equal length,
   the route starting at s and covering (brute_coverage), at four boundary starts (two vertices,
   an edge midpoint, a quarter point) of 1,500 generated polygons of 1-8 slabs, and at two of
   120 column polygons and 120 two-sided polygons, in CI (3,000 / 600 / 600 polygons in the full
   sweep, the generated ones of up to 10 slabs).
-- Against Theorem 8 in Python (tests/extreme_visits.py, Fractions) on larger polygons, at
+- Against Theorem 8 in Python (tests/theory/extreme_visits.py, Fractions) on larger polygons, at
   extreme magnitudes and with non-integer coordinates; in the y frame; the Z polygon by hand;
   the step limit. (Never worse than the paper's or the heuristic's route from the same start:
-  tests/test_optimal_axis.py, for wall starts and others alike.)
+  tests/solvers/test_optimal_axis.py, for wall starts and others alike.)
 Every route is also checked by the exact CGAL verifier (conftest.py).
 """
 
 from __future__ import annotations
 
-import os
-import sys
-
 import numpy as np
 import pytest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import orthowatch
 
-import orthowatch  # noqa: E402
-from brute_coverage import covers  # noqa: E402
-from brute_optimal import optimum  # noqa: E402
-from columns import column_polygon, two_sided_polygon  # noqa: E402
-from extreme_visits import best_route_from  # noqa: E402
-from sweep import FULL, boundary_starts, exact_length, remapped  # noqa: E402
-from test_optimal_axis import on_a_wall  # noqa: E402
+from tests.oracles.brute_coverage import covers
+from tests.oracles.brute_optimal import optimum
+from tests.solvers.starts import on_a_wall
+from tests.support.columns import column_polygon, two_sided_polygon
+from tests.support.sweep import FULL, boundary_starts, exact_length, remapped
+from tests.theory.extreme_visits import best_route_from
 
 N_GENERATED = 3000 if FULL else 1500
 N_COLUMNS = 600 if FULL else 120

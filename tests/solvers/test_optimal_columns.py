@@ -1,5 +1,5 @@
 """Every case algorithm="optimal" ships, against the exact brute force on the column polygons of
-tests/columns.py (wider height ranges than ``orthowatch.generate``; 1-14 columns).
+tests/support/columns.py (wider height ranges than ``orthowatch.generate``; 1-14 columns).
 
 - "rect" without a start (Theorem 1, Corollary 1, Theorem 2);
 - "rect" from boundary starts that see all of P on one side (Theorem 3), and from the others
@@ -14,20 +14,16 @@ the CGAL verifier, conftest.py). CI: 300 polygons; the full sweep: 3,000.
 
 from __future__ import annotations
 
-import os
-import sys
-
 import numpy as np
 import pytest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import orthowatch
 
-import orthowatch  # noqa: E402
-from brute_coverage import covers  # noqa: E402
-from brute_optimal import optimum  # noqa: E402
-from columns import column_polygon  # noqa: E402
-from sweep import FULL, boundary_starts, exact_length  # noqa: E402
-from test_optimal_start import box_of  # noqa: E402
+from tests.oracles.brute_coverage import covers
+from tests.oracles.brute_optimal import optimum
+from tests.solvers.starts import box_of
+from tests.support.columns import column_polygon
+from tests.support.sweep import FULL, boundary_starts, exact_length
 
 N_POLYGONS = 3000 if FULL else 300
 

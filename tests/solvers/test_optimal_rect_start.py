@@ -1,19 +1,19 @@
-"""algorithm="optimal" under "rect" from a start in neither of Theorem 3's boxes (docs/optimal.md,
+"""algorithm="optimal" under "rect" from a start in neither of Theorem 3's boxes (docs/theory/,
 Lemma 14 and Theorem 9).
 
-Starts in U_L or U_R have Theorem 3's O(n) solver (tests/test_optimal_start.py). Every other
+Starts in U_L or U_R have Theorem 3's O(n) solver (tests/solvers/test_optimal_start.py). Every other
 start is solved by a search over every route on the grid of Lemma 3, with Lemma 1's rectangles
 as the coverage test (optimal_rect_start.hpp); nothing about the route's shape is assumed.
 
 - Lemma 14 (a grid point meets an index interval of the left rectangles, and one of the right
-  ones; a route can meet a union of several) against tests/rect_start.py's rectangles, which are
+  ones; a route can meet a union of several) against tests/theory/rect_start.py's rectangles, which are
   computed per column from Lemma 1 directly.
-- Against the exact brute force (tests/brute_optimal.py): equal bends and exactly equal length,
+- Against the exact brute force (tests/oracles/brute_optimal.py): equal bends and exactly equal length,
   the route starting at s and covering (brute_coverage), at every start outside both boxes among
   eight boundary starts of 1,500 generated polygons of 1-8 slabs, and at two of 120 column and
   120 two-sided polygons, in CI (3,000 / 600 / 600 polygons in the full sweep, the generated
   ones of up to 10 slabs).
-- Against Theorem 9 in Python (tests/rect_start.py, Fractions, one bit per column) on larger
+- Against Theorem 9 in Python (tests/theory/rect_start.py, Fractions, one bit per column) on larger
   polygons, at extreme magnitudes and with non-integer coordinates; in the y frame; the Z
   polygon by hand; never worse than the paper's or the heuristic's route; the step limit.
 - Conjecture 5: the same Python search restricted to one interval per side finds the optimum.
@@ -22,23 +22,20 @@ Every route is also checked by the exact CGAL verifier (conftest.py).
 
 from __future__ import annotations
 
-import os
-import sys
 from fractions import Fraction
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import orthowatch
 
-import orthowatch  # noqa: E402
-from brute_coverage import covers  # noqa: E402
-from brute_optimal import optimum  # noqa: E402
-from columns import column_polygon, two_sided_polygon  # noqa: E402
-from end_constraints import as_fraction_ring, columns  # noqa: E402
-from rect_start import best_rect_route_from, met_columns, witness_rectangles  # noqa: E402
-from sweep import FULL, boundary_starts, exact_length, remapped  # noqa: E402
-from test_optimal_start import box_of, starts_of  # noqa: E402
+from tests.oracles.brute_coverage import covers
+from tests.oracles.brute_optimal import optimum
+from tests.solvers.starts import box_of, starts_of
+from tests.support.columns import column_polygon, two_sided_polygon
+from tests.support.sweep import FULL, boundary_starts, exact_length, remapped
+from tests.theory.end_constraints import as_fraction_ring, columns
+from tests.theory.rect_start import best_rect_route_from, met_columns, witness_rectangles
 
 N_GENERATED = 3000 if FULL else 1500
 N_COLUMNS = 600 if FULL else 120

@@ -1,16 +1,16 @@
-"""algorithm="optimal" with a start point ("rect"; docs/optimal.md, Theorem 3).
+"""algorithm="optimal" with a start point ("rect"; docs/theory/rect-start-in-box.md, Theorem 3).
 
 Theorem 3: a start s in U_L = [x_min, A] x I_first sees all of P left of it, and an optimal route
 from s is a staircase to the right into {B} x I_last (or one vertical segment from s into I_last
 when s.x >= B); a start in U_R = [B, x_max] x I_last is the mirror image. Other starts take the
-exact search of Theorem 9 (tests/test_optimal_rect_start.py); here they appear only where a
+exact search of Theorem 9 (tests/solvers/test_optimal_rect_start.py); here they appear only where a
 frame's boxes decide which theorem answers.
 
-- Against the exact brute force (tests/brute_optimal.py, which searches every route from s):
+- Against the exact brute force (tests/oracles/brute_optimal.py, which searches every route from s):
   equal bends and exactly equal length at every boundary start in U_L or U_R of 2,000 generated
   polygons of 1-8 slabs (3,000 of 1-10 slabs in the full sweep). The boxes are computed here
-  from tests/end_constraints.py, not by the solver.
-- Against an independent Dijkstra (``fixed_through_boxes`` in tests/normal_form.py: the best
+  from tests/theory/end_constraints.py, not by the solver.
+- Against an independent Dijkstra (``fixed_through_boxes`` in tests/theory/normal_form.py: the best
   route from s that meets both boxes, which for s in a box is Theorem 3's optimum) on larger
   polygons, and in the y frame.
 - Never worse than the paper's or the heuristic's route from the same start.
@@ -20,7 +20,6 @@ Every route is also checked by the exact CGAL verifier (conftest.py) and must st
 from __future__ import annotations
 
 import json
-import os
 import subprocess
 import sys
 from fractions import Fraction
@@ -28,45 +27,15 @@ from fractions import Fraction
 import numpy as np
 import pytest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import orthowatch
 
-import orthowatch  # noqa: E402
-from brute_optimal import optimum  # noqa: E402
-from end_constraints import as_fraction_ring, columns  # noqa: E402
-from normal_form import fixed_through_boxes, funnel_ends  # noqa: E402
-from sweep import FULL, boundary_starts, exact_length  # noqa: E402
+from tests.oracles.brute_optimal import optimum
+from tests.solvers.starts import box_of, starts_of, wall_starts
+from tests.support.sweep import FULL, boundary_starts, exact_length
+from tests.theory.end_constraints import as_fraction_ring
+from tests.theory.normal_form import fixed_through_boxes
 
 N_POLYGONS = 3000 if FULL else 2000
-
-
-def box_of(polygon, start):
-    """Which box of Theorem 3 holds the start: "left" (U_L), "right" (U_R, not U_L) or None."""
-    cols = columns(as_fraction_ring([tuple(map(float, p)) for p in polygon]))
-    A, B = funnel_ends(cols)
-    x, y = Fraction(start[0]), Fraction(start[1])
-    (lo_f, hi_f), (lo_l, hi_l) = cols[0][2:], cols[-1][2:]
-    if x <= A and lo_f <= y <= hi_f:
-        return "left"
-    if x >= B and lo_l <= y <= hi_l:
-        return "right"
-    return None
-
-
-def wall_starts(P):
-    """The midpoints of the leftmost and the rightmost vertical edge of an x-monotone polygon
-    (always in U_L and in U_R)."""
-    x = P[:, 0]
-    out = []
-    for wall in (x.min(), x.max()):
-        ys = P[x == wall, 1]
-        out.append((float(wall), float((ys.min() + ys.max()) / 2)))
-    return out
-
-
-def starts_of(P, seed):
-    """Boundary starts: the sweep's four (vertices, an edge midpoint, a quarter point), four
-    more from another draw, and the midpoints of the two end walls."""
-    return boundary_starts(P, seed, 4) + boundary_starts(P, seed + 1, 4) + wall_starts(P)
 
 
 def cost(route):
@@ -152,7 +121,7 @@ def test_optimal_from_a_start_in_the_y_frame_equals_the_reference():
             walls = [(x, y) for y, x in wall_starts(swapped)]
             for s in boundary_starts(P, n, 4) + boundary_starts(P, n + 1, 4) + walls:
                 if box_of(swapped, s[::-1]) is None:
-                    continue  # Theorem 9: tests/test_optimal_rect_start.py
+                    continue  # Theorem 9: tests/solvers/test_optimal_rect_start.py
                 route = orthowatch.solve(P, algorithm="optimal", start=s)
                 assert route.orientation == "y" and tuple(route.points[0]) == s
                 expected = fixed_through_boxes(as_fraction_ring(swapped.tolist()), s[::-1])
@@ -193,7 +162,7 @@ def test_cli_runs_the_optimal_algorithm_from_a_start(tmp_path):
 
 
 def test_the_boxes_of_the_z_polygon():
-    """The worked example of docs/optimal.md, Theorem 3."""
+    """The worked example of docs/theory/rect-start-in-box.md, Theorem 3."""
     Z = np.array([(0, 0), (2, 0), (2, 2), (3, 2), (3, 3), (1, 3), (1, 1), (0, 1)], dtype=float)
     assert [box_of(Z, s) for s in [(0, 0), (1, 0), (3, 3), (1, 1.5)]] == [
         "left", "left", "right", None]

@@ -1,13 +1,13 @@
 """algorithm="paper" on hand cases through the Python API. Each expected route is worked out in
-the comment from docs/paper-algorithm.md; every route is also checked by the exact checker."""
+the comment from docs/theory/paper-method.md; every route is also checked by the exact checker."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from paper_solve import paper_solve
-from sweep import assert_covers
+from tests.support.paper_solve import paper_solve
+from tests.support.sweep import assert_covers
 
 RECTANGLE = [(0, 0), (3, 0), (3, 1), (0, 1)]
 L_SHAPE = [(0, 0), (2, 0), (2, 1), (1, 1), (1, 2), (0, 2)]

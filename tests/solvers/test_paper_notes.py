@@ -1,13 +1,13 @@
-"""Every counterexample of docs/paper-notes.md, checked with the exact brute-force checker: the
+"""Every counterexample of docs/theory/paper-errata.md, checked with the exact brute-force checker: the
 printed rule's route fails, orthowatch's covers (or is better, for the optimality claims)."""
 
 from __future__ import annotations
 
 import numpy as np
 
-import brute_coverage
-from paper_solve import paper_solve
-from sweep import assert_covers
+from tests.oracles import brute_coverage
+from tests.support.paper_solve import paper_solve
+from tests.support.sweep import assert_covers
 
 U = [(0, 0), (3, 0), (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)]
 STAIRS = [(0, 0), (3, 0), (3, 3), (2, 3), (2, 2), (1, 2), (1, 1), (0, 1)]

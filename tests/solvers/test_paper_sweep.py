@@ -7,8 +7,9 @@ import numpy as np
 import pytest
 
 import orthowatch
-from sweep import MODELS, assert_covers, assert_same_as_reference, boundary_starts, seeds
-from sweep import small_polygon
+
+from tests.support.sweep import (
+    MODELS, assert_covers, assert_same_as_reference, boundary_starts, seeds, small_polygon)
 
 # Each seed below is one polygon; with 2 models and 1 + 4 starts each, a seed is 10 routes.
 SMALL = seeds(sample=2000, full=20000)

@@ -11,11 +11,12 @@ from fractions import Fraction
 
 import pytest
 
-import brute_coverage
 import orthowatch
-from paper_solve import paper_solve
-from brute_optimal import optimum
-from polyominoes import random_polyomino, snake, trace, valid_polyomino
+
+from tests.oracles import brute_coverage
+from tests.oracles.brute_optimal import optimum
+from tests.solvers.path_cases import POLYGONS
+from tests.support.paper_solve import paper_solve
 
 # Corridors [0,9]x[0,1] (bottom) and [0,9]x[2,3] (top) joined by [9,10]x[0,3] on the right.
 SNAKE = [(0, 0), (10, 0), (10, 3), (0, 3), (0, 2), (9, 2), (9, 1), (0, 1)]
@@ -47,28 +48,6 @@ def test_not_a_path_polygon_is_refused_by_solve():
     route = paper_solve(e)
     assert route.orientation == "y"
     assert brute_coverage.covers(e, route.points.tolist(), route.visibility)
-
-
-def path_polygons(count, seed):
-    """Small path polygons that are not x-monotone, from snakes and polyominoes."""
-    rng = random.Random(seed)
-    found = []
-    while len(found) < count:
-        cells = snake(rng, 10) if rng.random() < 0.7 else random_polyomino(rng)
-        if not valid_polyomino(cells):
-            continue
-        ring = trace(cells)
-        try:
-            orthowatch._core.validate(orthowatch.as_vertex_array(ring), True)
-            continue  # x-monotone: covered by the other sweeps
-        except orthowatch.NotMonotoneError:
-            pass
-        if orthowatch.decompose(ring).is_path:
-            found.append(ring)
-    return found
-
-
-POLYGONS = path_polygons(500, seed=11)
 
 
 @pytest.mark.parametrize("visibility", ["rect", "axis"])

@@ -1,6 +1,6 @@
-"""Tests of orthowatch.reference, the pure-Python reference of docs/paper-algorithm.md.
+"""Tests of orthowatch.reference, the pure-Python reference of docs/theory/paper-method.md.
 
-The hand cases below were worked out on paper from docs/paper-algorithm.md; the comment at
+The hand cases below were worked out on paper from docs/theory/paper-method.md; the comment at
 each case gives the slabs, groups, heights and cuts that lead to the expected route.
 """
 
@@ -16,7 +16,7 @@ import pytest
 from orthowatch import reference
 from orthowatch._generate import generate
 
-# These tests pin the x-frame contract (docs/paper-algorithm.md sections 1-6); the choice of
+# These tests pin the x-frame contract (docs/theory/paper-method.md sections 1-6); the choice of
 # frame (section 8) is tested in test_orientation.py.
 solve = functools.partial(reference.solve, orientation="x")
 

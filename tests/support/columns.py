@@ -3,8 +3,8 @@
 ``orthowatch.generate(slabs=...)`` draws its coordinates from a small range. This generator draws
 each column's interval from a height range of its own (4 to 30 here), with widths 1-3, so long
 corridors, narrow necks and interleaved end intervals are common. It found a counterexample to
-Conjecture 4 of docs/optimal.md that 3,000 generated polygons had not shown (see
-tests/test_float_axis_tails.py). Standard library only; deterministic in the ``random.Random``
+Conjecture 4 of docs/theory/ that 3,000 generated polygons had not shown (see
+tests/theory/test_float_axis_tails.py). Standard library only; deterministic in the ``random.Random``
 it is given.
 """
 
@@ -91,7 +91,7 @@ def _nest_one_end(rng: random.Random, xs: List[int], cols: List[Column], left: b
 
 def two_sided_polygon(seed: int) -> List[Point]:
     """A corridor of 2-7 random columns (heights up to 8-24) with 1-3 nested columns added at
-    each end, so that routes must watch both ends from inside (docs/optimal.md, Conjecture 4')."""
+    each end, so that routes must watch both ends from inside (docs/theory/, Conjecture 4')."""
     rng = random.Random(seed)
     xs, cols = random_columns(rng, rng.randint(2, 7), rng.randint(8, 24))
     _nest_one_end(rng, xs, cols, left=True)

@@ -15,9 +15,10 @@ from typing import List, Sequence, Tuple
 
 import numpy as np
 
-import brute_coverage
 import orthowatch
 from orthowatch import reference
+
+from tests.oracles import brute_coverage
 
 FULL = os.environ.get("ORTHOWATCH_SWEEP", "sample") == "full"
 MODELS = ("rect", "axis")

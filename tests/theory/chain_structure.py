@@ -1,12 +1,13 @@
-"""Measures the shape of the chain programme's cost functions (docs/optimal.md, "What the lemmas
-reduce the problem to"): ``python tests/chain_structure.py [chains] [seed]``.
+"""Measures the shape of the chain programme's cost functions (docs/theory/, "What the lemmas
+reduce the problem to"): ``python -m tests.theory.chain_structure [chains] [seed]``, from the
+repository root.
 
 For random chains of intervals (neighbours overlapping, as columns of a polygon do) it runs the
 plain programme on Fractions (the one optimal.hpp used before Theorem 2: every interval end as a
 height), and counts, per column and per bend level d (0, 1, 2 above the column's lowest):
 whether the heights of level <= d form an interval, into how many runs of consecutive heights
 level d falls, and how many linear pieces the length has on each run (and with which slopes).
-These shapes pointed to Theorem 2, which proves them O(1) (tests/test_chain_entries.py).
+These shapes pointed to Theorem 2, which proves them O(1) (tests/theory/test_chain_entries.py).
 """
 
 from __future__ import annotations

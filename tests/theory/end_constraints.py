@@ -1,4 +1,4 @@
-"""Coverage of x-monotone polygons by end constraints (docs/optimal.md, Lemmas 1 and 2).
+"""Coverage of x-monotone polygons by end constraints (docs/theory/, Lemmas 1 and 2).
 
 Independent of the solver: standard library only; it never imports ``orthowatch``.  This is the
 characterisation the optimal solver (the optimal-solver issue) is to be built on; the tests in

@@ -1,6 +1,6 @@
-"""Lemma 13 of docs/optimal.md ("axis": the extreme heights suffice), and the programme it gives.
+"""Lemma 13 of docs/theory/ ("axis": the extreme heights suffice), and the programme it gives.
 
-Independent of the solver: standard library and tests/end_constraints.py only; it never imports
+Independent of the solver: standard library and tests/theory/end_constraints.py only; it never imports
 ``orthowatch``.
 
 Lemma 13.  Under "axis", a connected route R inside P with x-extent [a, b] covers P iff
@@ -13,7 +13,7 @@ Lemma 13.  Under "axis", a connected route R inside P with x-extent [a, b] cover
   K(x, b)}.
 
 So of Lemma 2's infinitely many horizontal segments, four do the work.  ``covers_by_extremes``
-evaluates the right-hand side exactly; ``tests/test_extreme_visits.py`` compares it with the
+evaluates the right-hand side exactly; ``tests/theory/test_extreme_visits.py`` compares it with the
 brute-force checker.
 
 ``best_staircase_by_extremes`` is the exact float "axis" optimum that Lemma 13 gives together
@@ -22,13 +22,13 @@ suffice): per pair of ends (a, b), a Dijkstra on (bends, length) over (column bo
 height index v, the set of the four segments already met, the last move).  Vertical moves go
 one grid height at a time, so each state has at most three successors, and a U-turn is one
 bend.  Lemma 13 makes the hull and pending-demand bookkeeping of the (c, v, lo, hi, dn, up, last)
-programme in ``tests/staircase_dp.py`` unnecessary; that one stays as a check built on Lemma 2.
+programme in ``tests/theory/staircase_dp.py`` unnecessary; that one stays as a check built on Lemma 2.
 The C++ core (``optimal_axis_float.hpp``) searches the same graph with cuts that do not change the
 answer; this module searches it plainly.
 
 ``best_route_from`` is Theorem 8's programme for the fixed variant (a route from a given start):
 the same coverage test, and a search over every route on the grid of Lemma 3, in any shape
-(tests/grid_routes.py, shared with Theorem 9's Python programme in tests/rect_start.py).
+(tests/theory/grid_routes.py, shared with Theorem 9's Python programme in tests/theory/rect_start.py).
 """
 
 from __future__ import annotations
@@ -36,11 +36,11 @@ from __future__ import annotations
 import heapq
 from fractions import Fraction
 
-from end_constraints import columns as _columns
-from grid_routes import best_from_for_ends
-from grid_routes import in_corridor as _in_corridor
-from grid_routes import section as _section
-from grid_routes import simplify as _simplify
+from tests.theory.end_constraints import columns as _columns
+from tests.theory.grid_routes import best_from_for_ends
+from tests.theory.grid_routes import in_corridor as _in_corridor
+from tests.theory.grid_routes import section as _section
+from tests.theory.grid_routes import simplify as _simplify
 
 __all__ = ["covers_by_extremes", "best_staircase_by_extremes", "best_route_from", "extreme_targets"]
 
@@ -191,7 +191,7 @@ def _trace(parents, state, xs, Y):
 def best_route_from(ring, start):
     """(bends, length, route) of the best covering route under "axis" that starts at ``start``.
 
-    Theorem 8 of docs/optimal.md: by Lemma 3 some optimum has its vertices on the grid of the
+    Theorem 8 of docs/theory/: by Lemma 3 some optimum has its vertices on the grid of the
     polygon's coordinates and the start's; by Lemma 13 a route with x-extent [a, b] covers iff
     the ends nest and it meets four watch segments. So per pair of grid x-values a <= s.x <= b, a
     Dijkstra on (bends, length) over (grid point, last move, reached x = a, reached x = b,

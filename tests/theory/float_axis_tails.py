@@ -1,4 +1,4 @@
-"""The float variant under "axis" as Theorem 4's shape on both ends (docs/optimal.md,
+"""The float variant under "axis" as Theorem 4's shape on both ends (docs/theory/,
 Conjecture 4): a head, a chain route, a tail, or one of three overlap forms.
 
 Checked, not proved. For ends a <= b (the columns left of a nest towards it, those right of b
@@ -19,15 +19,15 @@ of the column right of b (absent at x_min and x_max). The candidates are stairca
   stays watched across [a, b].
 
 The chain is priced by a plain programme over every polygon height (Fractions, O(k h^2) per
-head). tests/test_float_axis_tails.py compares the result with the exact brute force and with
-the staircase programme of tests/staircase_dp.py. Standard library only.
+head). tests/theory/test_float_axis_tails.py compares the result with the exact brute force and with
+the staircase programme of tests/theory/staircase_dp.py. Standard library only.
 """
 
 from __future__ import annotations
 
 from fractions import Fraction
 
-from end_constraints import columns
+from tests.theory.end_constraints import columns
 
 __all__ = ["best_float_axis_by_tails"]
 
@@ -181,7 +181,7 @@ def _splits(cols, ys, i, c, L, R):
 def best_float_axis_by_tails(ring, overlaps=True, splits=False):
     """(bends, length) of the best candidate over all ends; ``overlaps=False`` leaves the overlap
     forms out (the tests show they are needed); ``splits=True`` adds the split forms
-    (Conjecture 4' of docs/optimal.md)."""
+    (Conjecture 4' of docs/theory/)."""
     cols = columns(ring)
     k = len(cols)
     xs = [col[0] for col in cols] + [cols[-1][1]]

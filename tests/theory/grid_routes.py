@@ -1,10 +1,10 @@
-"""Every route from a start on the grid of Lemma 3, searched by Dijkstra (docs/optimal.md,
+"""Every route from a start on the grid of Lemma 3, searched by Dijkstra (docs/theory/,
 Theorems 8 and 9), shared by the two Python programmes built on it: ``best_route_from`` in
-tests/extreme_visits.py ("axis", Lemma 13's watch segments) and ``best_rect_route_from`` in
-tests/rect_start.py ("rect", Lemma 1's rectangles).
+tests/theory/extreme_visits.py ("axis", Lemma 13's watch segments) and ``best_rect_route_from`` in
+tests/theory/rect_start.py ("rect", Lemma 1's rectangles).
 
 Independent of the solver: standard library only; it never imports ``orthowatch``.  Columns are
-those of tests/end_constraints.py: (x0, x1, l, u) with Fraction values.
+those of tests/theory/end_constraints.py: (x0, x1, l, u) with Fraction values.
 """
 
 from __future__ import annotations

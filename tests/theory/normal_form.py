@@ -1,4 +1,4 @@
-"""The staircase normal form of docs/optimal.md (Theorem 1, "rect", float variant), as code.
+"""The staircase normal form of docs/theory/ (Theorem 1, "rect", float variant), as code.
 
 Given any covering route R of an x-monotone polygon P under "rect", ``staircase_from_route``
 builds the x-monotone staircase S of the proof: it starts at the universal left witness
@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from fractions import Fraction
 
-from end_constraints import _column_at, _in_k, _reach_left, _reach_right, columns
+from tests.theory.end_constraints import _column_at, _in_k, _reach_left, _reach_right, columns
 
 __all__ = ["staircase_from_route", "simplify", "targets", "eager_follower", "switch_staircases"]
 
@@ -122,7 +122,7 @@ def _window(route, t_start, t_end):
 
 
 def eager_follower(cols, path):
-    """The eager follower of a polyline (docs/optimal.md): its column is the largest x the path
+    """The eager follower of a polyline (docs/theory/): its column is the largest x the path
     has reached so far; it rides the path's rightward moves at that record and otherwise copies
     the path's height clamped to P's section at its column."""
     return simplify(_eager_from(cols, path, path[0][0]))
@@ -180,7 +180,7 @@ def staircase_from_route(ring, route):
 
 
 def funnel_ends(cols):
-    """(A, B) of docs/optimal.md, Corollary 1: A is the largest x such that the columns left of
+    """(A, B) of docs/theory/rect-float-two-windows.md, Corollary 1: A is the largest x such that the columns left of
     it nest (I_0 in I_1 in ... ), B the smallest x such that the columns right of it nest
     towards the right end.  A route's left end a can watch everything left of it iff a <= A."""
     m = 0
@@ -265,7 +265,7 @@ def optimal_rect_fixed_unimodal(ring, start):
 
     This is the fixed-variant analogue of Corollary 1, and it is *false*: the start can force a
     left end a where no cheap universal point exists, and the optimum then watches the left
-    columns through their rectangles further right (docs/optimal.md, "The fixed variant";
+    columns through their rectangles further right (docs/theory/, "The fixed variant";
     test_normal_form.py keeps the counterexample against the brute force)."""
     import heapq
 
@@ -440,7 +440,7 @@ def unimodal_from_route(ring, route):
     left follower up to x = a (or up to w_L and then along w_L's left ray), a vertical at x = a to
     the universal height h_L, w_L's left ray, the eager follower from w_L to w_R, and w_R's right
     ray to the universal point (b, h_R).  The same mirrored for running first to the right.
-    Conjecture 2 of docs/optimal.md: one of them covers and is no worse than R."""
+    Conjecture 2 of docs/theory/: one of them covers and is no worse than R."""
     cols = columns(ring)
     route = simplify(route)
     if len(route) == 1:
@@ -461,7 +461,7 @@ def _lazy_to(cols, path, lam):
 
 
 def switch_staircases(ring, route):
-    """The switch staircases of a route (docs/optimal.md, Lemma 8), as point lists.
+    """The switch staircases of a route (docs/theory/switch-staircases.md, Lemma 8), as point lists.
 
     For the route R in either direction and a vertex R(tau) such that the horizontal segment at
     height y(tau) from lambda = min{x(t) : t >= tau} to phi = max{x(t) : t <= tau} lies in P:

@@ -1,6 +1,6 @@
-"""Theorem 9 of docs/optimal.md ("rect", fixed variant: the optimum from any start), in Python.
+"""Theorem 9 of docs/theory/ ("rect", fixed variant: the optimum from any start), in Python.
 
-Independent of the solver: standard library and tests/end_constraints.py only; it never imports
+Independent of the solver: standard library and tests/theory/end_constraints.py only; it never imports
 ``orthowatch``.
 
 Lemma 1 says that a connected route R with x-extent [a, b] covers P under "rect" iff the columns
@@ -11,20 +11,20 @@ polygon's coordinates and s's.  So per pair of grid x-values a <= s.x <= b, a Di
 (bends, length) over (grid point, last move, reached x = a, reached x = b, the set of
 rectangles met) searches every route from s, in any shape.
 
-``best_rect_route_from`` is that search, plainly (tests/grid_routes.py, shared with Theorem 8's
+``best_rect_route_from`` is that search, plainly (tests/theory/grid_routes.py, shared with Theorem 8's
 Python programme): the set of rectangles met is a bit mask with
 one bit per column, so it does not use Lemma 14 (a point meets an interval of the rectangles,
 which the C++ core uses to store the set as index intervals).  ``met_columns`` is what
-tests/test_optimal_rect_start.py checks Lemma 14 against.
+tests/solvers/test_optimal_rect_start.py checks Lemma 14 against.
 """
 
 from __future__ import annotations
 
 from fractions import Fraction
 
-from end_constraints import _reach_left, _reach_right
-from end_constraints import columns as _columns
-from grid_routes import best_from_for_ends
+from tests.theory.end_constraints import _reach_left, _reach_right
+from tests.theory.end_constraints import columns as _columns
+from tests.theory.grid_routes import best_from_for_ends
 
 __all__ = ["best_rect_route_from", "witness_rectangles", "met_columns"]
 

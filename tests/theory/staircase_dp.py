@@ -1,9 +1,9 @@
-"""Prototype for the optimal solver (docs/optimal.md): the best x-monotone staircase, "rect", float.
+"""Prototype for the optimal solver (docs/theory/): the best x-monotone staircase, "rect", float.
 
 Independent of the solver (standard library only; never imports ``orthowatch``). It searches
 only x-monotone staircases -- [V_0] H_1 V_1 ... H_m [V_m] with every H going right -- so it is
-optimal among all routes exactly when the normal-form conjecture of docs/optimal.md holds;
-``tests/test_staircase_dp.py`` compares it with the exact brute force, which searches every
+optimal among all routes exactly when the normal-form conjecture of docs/theory/ holds;
+``tests/theory/test_staircase_dp.py`` compares it with the exact brute force, which searches every
 route.
 
 Method: Dijkstra over states (c, v, t, r, last) with cost (bends, length):

@@ -1,4 +1,4 @@
-"""Theorem 2 of docs/optimal.md, claim by claim, on Fractions.
+"""Theorem 2 of docs/theory/, claim by claim, on Fractions.
 
 The chain programme of algorithm="optimal" (cpp/include/orthowatch/optimal.hpp) keeps, per
 column, only the flat entry and the newest live entry of each bend count and side. Here every
@@ -16,19 +16,15 @@ asserted at every column of random chains:
 
 from __future__ import annotations
 
-import os
 import random
-import sys
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Optional, Tuple
 
 import pytest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-
-from chain_structure import random_chain, step_costs  # noqa: E402
-from sweep import FULL  # noqa: E402
+from tests.support.sweep import FULL
+from tests.theory.chain_structure import random_chain, step_costs
 
 
 @dataclass

@@ -1,4 +1,4 @@
-"""Lemma 12 of docs/optimal.md ("axis", float variant): consolidating a route's watching at two
+"""Lemma 12 of docs/theory/ ("axis", float variant): consolidating a route's watching at two
 vertical lines.
 
 Let R cover P under "axis" with x-extent [a, b], and let [s, m] be the x-range of its vertical
@@ -21,22 +21,19 @@ coordinate grid, by the brute-force checker and the end constraints. Swapping th
 from __future__ import annotations
 
 import logging
-import os
 import random
-import sys
 from fractions import Fraction as Fr
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import orthowatch  # only the polygon generator
 
-import orthowatch  # noqa: E402  (only the polygon generator)
-from brute_coverage import covers  # noqa: E402
-from brute_optimal import route_length  # noqa: E402
-from columns import column_polygon  # noqa: E402
-from end_constraints import (  # noqa: E402
+from tests.oracles.brute_coverage import covers
+from tests.oracles.brute_optimal import route_length
+from tests.support.columns import column_polygon
+from tests.support.sweep import FULL
+from tests.theory.end_constraints import (
     _column_at, _corridor, _in_k, as_fraction_ring, columns, covers_by_end_constraints, inside)
-from normal_form import simplify  # noqa: E402
-from sweep import FULL  # noqa: E402
-from test_normal_form import random_route  # noqa: E402
+from tests.theory.normal_form import simplify
+from tests.theory.random_routes import random_route
 
 N_POLYGONS = 600 if FULL else 120
 ROUTES_PER_POLYGON = 40

@@ -1,66 +1,29 @@
-"""Lemmas 1 and 2 of docs/optimal.md against the brute-force coverage checker.
+"""Lemmas 1 and 2 of docs/theory/ against the brute-force coverage checker.
 
 For random x-monotone polygons (orthowatch.generate, up to 8 slabs) and random connected routes
 inside them (random walks on the polygon's coordinates and the midpoints between them, biased
 towards long horizontal moves so that both verdicts occur often), the end-constraint
-characterisation (tests/end_constraints.py) must agree with brute_coverage.covers exactly.  The
+characterisation (tests/theory/end_constraints.py) must agree with brute_coverage.covers exactly.  The
 counts of covering and non-covering routes are asserted too, so the comparison cannot pass
 vacuously.
 """
 
 from __future__ import annotations
 
-import os
 import random
-import sys
 from fractions import Fraction as Fr
 
 import pytest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import orthowatch  # only the polygon generator
 
-import orthowatch  # noqa: E402  (only the polygon generator)
-from brute_coverage import covers  # noqa: E402
-from end_constraints import as_fraction_ring, columns, covers_by_end_constraints, inside  # noqa: E402
-from sweep import FULL  # noqa: E402
+from tests.oracles.brute_coverage import covers
+from tests.support.sweep import FULL
+from tests.theory.end_constraints import as_fraction_ring, columns, covers_by_end_constraints
+from tests.theory.random_routes import random_short_route as random_route
 
 N_POLYGONS = 1500 if FULL else 150
 ROUTES_PER_POLYGON = 12
-
-
-def _grid(values):
-    vals = sorted(set(values))
-    return sorted(set(vals) | {(a + b) / 2 for a, b in zip(vals, vals[1:])})
-
-
-def random_route(rng, ring, cols):
-    """A random connected axis-parallel route inside P with 0..6 segments."""
-    GX = _grid(p[0] for p in ring)
-    GY = _grid(p[1] for p in ring)
-    for _ in range(200):
-        p = (rng.choice(GX), rng.choice(GY))
-        if inside(cols, [p]):
-            break
-    else:  # pragma: no cover - P always has a grid point
-        raise AssertionError("no start point")
-    route = [p]
-    horizontal = rng.random() < 0.5
-    for _ in range(rng.randint(0, 6)):
-        if horizontal:
-            # favour long horizontal moves: they make covering routes common
-            options = [x for x in GX if x != route[-1][0]
-                       and inside(cols, [route[-1], (x, route[-1][1])])]
-            if options and rng.random() < 0.6:
-                options = [min(options), max(options)]
-            nxt = (rng.choice(options), route[-1][1]) if options else None
-        else:
-            options = [y for y in GY if y != route[-1][1]
-                       and inside(cols, [route[-1], (route[-1][0], y)])]
-            nxt = (route[-1][0], rng.choice(options)) if options else None
-        if nxt is not None:
-            route.append(nxt)
-        horizontal = not horizontal
-    return route
 
 
 @pytest.mark.parametrize("visibility", ["rect", "axis"])

@@ -1,32 +1,29 @@
-"""Lemma 13 of docs/optimal.md ("axis": two heights per end suffice) and Theorem 7's programme.
+"""Lemma 13 of docs/theory/ ("axis": two heights per end suffice) and Theorem 7's programme.
 
-- Lemma 13 (``covers_by_extremes`` in tests/extreme_visits.py) against the brute-force checker
+- Lemma 13 (``covers_by_extremes`` in tests/theory/extreme_visits.py) against the brute-force checker
   on random connected routes, U-turns and leftward moves included: the verdicts must agree, both
   verdicts must be common, and widening one watch segment's window (the control) must change
   some verdicts.
 - Theorem 7's programme in Python (``best_staircase_by_extremes``, Fractions) against the exact
-  brute force, and against the staircase programme of tests/staircase_dp.py, which is built on
+  brute force, and against the staircase programme of tests/theory/staircase_dp.py, which is built on
   Lemma 2 instead and so does not share Lemma 13 with it.
 """
 
 from __future__ import annotations
 
-import os
 import random
-import sys
 from fractions import Fraction as Fr
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import orthowatch  # only the polygon generator
 
-import orthowatch  # noqa: E402  (only the polygon generator)
-from brute_coverage import covers  # noqa: E402
-from brute_optimal import optimum  # noqa: E402
-from columns import column_polygon, two_sided_polygon  # noqa: E402
-from end_constraints import as_fraction_ring, columns  # noqa: E402
-from extreme_visits import best_staircase_by_extremes, covers_by_extremes  # noqa: E402
-from staircase_dp import best_staircase_axis  # noqa: E402
-from sweep import FULL  # noqa: E402
-from test_normal_form import random_route  # noqa: E402
+from tests.oracles.brute_coverage import covers
+from tests.oracles.brute_optimal import optimum
+from tests.support.columns import column_polygon, two_sided_polygon
+from tests.support.sweep import FULL
+from tests.theory.end_constraints import as_fraction_ring, columns
+from tests.theory.extreme_visits import best_staircase_by_extremes, covers_by_extremes
+from tests.theory.random_routes import random_route
+from tests.theory.staircase_dp import best_staircase_axis
 
 N_POLYGONS = 600 if FULL else 80
 

@@ -1,10 +1,10 @@
-"""Conjecture 4 of docs/optimal.md (the float variant under "axis" has Theorem 4's shape on both
-ends): tests/float_axis_tails.py against the exact brute force (which searches every route, not
-only staircases) and against the staircase programme of tests/staircase_dp.py on larger
+"""Conjecture 4 of docs/theory/ (the float variant under "axis" has Theorem 4's shape on both
+ends): tests/theory/float_axis_tails.py against the exact brute force (which searches every route, not
+only staircases) and against the staircase programme of tests/theory/staircase_dp.py on larger
 polygons. Without its overlap forms the candidate set misses the optimum, so the check can fail.
 CI: 500 polygons of 1-8 slabs; the full sweep: 3,000.
 
-Conjecture 4 is false all the same: on the column polygons of tests/columns.py a search found
+Conjecture 4 is false all the same: on the column polygons of tests/support/columns.py a search found
 optima where the sweep at one end also finishes the other end's watching (5 in 127,000
 polygons). Three of the counterexamples are kept below; their optimum is still a staircase, as
 every float "axis" optimum is (Theorem 6). Conjecture 4' adds these *split* forms
@@ -13,21 +13,17 @@ every float "axis" optimum is (Theorem 6). Conjecture 4' adds these *split* form
 
 from __future__ import annotations
 
-import os
-import sys
-
 import pytest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import orthowatch  # only the polygon generator
 
-import orthowatch  # noqa: E402  (only the polygon generator)
-from brute_coverage import covers  # noqa: E402
-from brute_optimal import optimum, route_bends, route_length  # noqa: E402
-from end_constraints import as_fraction_ring  # noqa: E402
-from float_axis_tails import best_float_axis_by_tails  # noqa: E402
-from staircase_dp import best_staircase_axis  # noqa: E402
-from columns import column_polygon  # noqa: E402
-from sweep import FULL  # noqa: E402
+from tests.oracles.brute_coverage import covers
+from tests.oracles.brute_optimal import optimum, route_bends, route_length
+from tests.support.columns import column_polygon
+from tests.support.sweep import FULL
+from tests.theory.end_constraints import as_fraction_ring
+from tests.theory.float_axis_tails import best_float_axis_by_tails
+from tests.theory.staircase_dp import best_staircase_axis
 
 # Conjecture 4's counterexamples: (polygon, the optimum's route, the best of the candidates).
 SPLIT_WATCHING = [

@@ -1,4 +1,4 @@
-"""Lemma 10 of docs/optimal.md ("axis", float variant): a route with the fewest bends leaves the
+"""Lemma 10 of docs/theory/ ("axis", float variant): a route with the fewest bends leaves the
 follower of Theorem 1 no slack.
 
 A *lean* route covers P under "axis" with the fewest bends k*; by Theorem 5, k* is also the
@@ -18,20 +18,17 @@ optima. Covering routes with more bends break the same check on most samples, so
 from __future__ import annotations
 
 import logging
-import os
 import random
-import sys
 from fractions import Fraction as Fr
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import orthowatch  # the polygon generator and the "rect" optimum's bends
 
-import orthowatch  # noqa: E402  (the polygon generator and the "rect" optimum's bends)
-from brute_optimal import optimum, route_bends  # noqa: E402
-from columns import column_polygon  # noqa: E402
-from end_constraints import as_fraction_ring, columns, covers_by_end_constraints  # noqa: E402
-from normal_form import simplify, targets, witnesses  # noqa: E402
-from sweep import FULL  # noqa: E402
-from test_normal_form import random_route  # noqa: E402
+from tests.oracles.brute_optimal import optimum, route_bends
+from tests.support.columns import column_polygon
+from tests.support.sweep import FULL
+from tests.theory.end_constraints import as_fraction_ring, columns, covers_by_end_constraints
+from tests.theory.normal_form import simplify, targets, witnesses
+from tests.theory.random_routes import random_route
 
 N_POLYGONS = 1200 if FULL else 240
 ROUTES_PER_POLYGON = 300

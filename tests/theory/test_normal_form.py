@@ -1,36 +1,34 @@
-"""Theorem 1 and Corollary 1 of docs/optimal.md ("rect", float variant), checked exactly.
+"""Theorem 1 and Corollary 1 of docs/theory/ ("rect", float variant), checked exactly.
 
-Theorem 1 is constructive: from any covering route R, tests/normal_form.py builds the staircase
+Theorem 1 is constructive: from any covering route R, tests/theory/normal_form.py builds the staircase
 S of the proof (left ray, eager follower, right ray).  Here, for random covering routes with up
 to 12 segments (U-turns included), every such S must lie in P, cover P (brute_coverage, which
 shares no code with it), have no more bends than R and be no longer.
 
 Corollary 1 reduces the float "rect" optimum to a shortest staircase between two fixed
 windows; ``optimal_rect_float`` solves that reduced problem, and it must equal the exact brute
-force (tests/brute_optimal.py) in bends and in length on 2,000 generated polygons.
+force (tests/oracles/brute_optimal.py) in bends and in length on 2,000 generated polygons.
 
 ORTHOWATCH_SWEEP=full runs 4x the routes and 3,000 polygons of 1-10 slabs.
 """
 
 from __future__ import annotations
 
-import os
 import random
-import sys
 from fractions import Fraction as Fr
 
 import pytest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import orthowatch  # only the polygon generator
 
-import orthowatch  # noqa: E402  (only the polygon generator)
-from brute_coverage import covers  # noqa: E402
-from brute_optimal import optimum, route_bends, route_length  # noqa: E402
-from end_constraints import as_fraction_ring, columns, inside  # noqa: E402
-from normal_form import (  # noqa: E402
+from tests.oracles.brute_coverage import covers
+from tests.oracles.brute_optimal import optimum, route_bends, route_length
+from tests.support.sweep import FULL
+from tests.theory.end_constraints import as_fraction_ring, columns, inside
+from tests.theory.normal_form import (
     _build, eager_follower, optimal_rect_fixed_unimodal, optimal_rect_float, simplify,
     staircase_from_route, targets, witnesses)
-from sweep import FULL  # noqa: E402
+from tests.theory.random_routes import random_route
 
 N_ROUTE_POLYGONS = 600 if FULL else 150
 N_POLYGONS = 3000 if FULL else 2000
@@ -39,36 +37,6 @@ N_POLYGONS = 3000 if FULL else 2000
 def _grid(values):
     vals = sorted(set(values))
     return sorted(set(vals) | {(a + b) / 2 for a, b in zip(vals, vals[1:])})
-
-
-def random_route(rng, ring, cols, segments, start=None):
-    """A random connected route inside P on the doubled coordinate grid (from ``start`` if
-    given, a point of that grid); consecutive moves along the same axis (U-turns and
-    extensions) occur with probability 0.15."""
-    GX = _grid(p[0] for p in ring)
-    GY = _grid(p[1] for p in ring)
-    p = start
-    while p is None:
-        p = (rng.choice(GX), rng.choice(GY))
-        if not inside(cols, [p]):
-            p = None
-    route = [p]
-    horizontal = rng.random() < 0.5
-    for _ in range(segments):
-        x, y = route[-1]
-        if horizontal:
-            options = [u for u in GX if u != x and inside(cols, [route[-1], (u, y)])]
-            if options and rng.random() < 0.6:  # long moves make covering routes common
-                options = [min(options), max(options)]
-            nxt = (rng.choice(options), y) if options else None
-        else:
-            options = [v for v in GY if v != y and inside(cols, [route[-1], (x, v)])]
-            nxt = (x, rng.choice(options)) if options else None
-        if nxt is not None:
-            route.append(nxt)
-        if rng.random() < 0.85:
-            horizontal = not horizontal
-    return route
 
 
 def _covering_routes(seed):
@@ -162,7 +130,7 @@ def test_corollary_1_on_hand_cases(polygon, bends, length):
 
 
 def test_universal_ends_do_not_suffice_in_the_fixed_variant():
-    """The counterexample of docs/optimal.md: from s = (4, 1/2) the optimum (1 bend) reaches the
+    """The counterexample of docs/theory/: from s = (4, 1/2) the optimum (1 bend) reaches the
     leftmost column's band only at x = 5; forcing the universal point at the left end costs a
     bend more."""
     P = [(3, 1), (4, 1), (4, 0), (5, 0), (5, 1), (6, 1), (6, 3), (7, 3), (7, 4), (5, 4), (5, 2),
@@ -180,7 +148,7 @@ def test_universal_boxes_do_not_suffice_in_the_fixed_variant():
     here: from s = (2, 1) the optimum goes up to (2, 3) and right to (7, 3) (1 bend, length 7).
     It watches the rightmost column [11, 12] x [1, 2] from x = 2 and the column [7, 10] from
     (7, 3); no point of the route lies in the right box [7, 12] x [1, 2]."""
-    from normal_form import fixed_through_boxes
+    from tests.theory.normal_form import fixed_through_boxes
 
     P = [(-2, 3), (0, 3), (0, 2), (2, 2), (2, 1), (3, 1), (3, 0), (10, 0), (10, 1), (12, 1),
          (12, 2), (11, 2), (11, 4), (7, 4), (7, 3), (4, 3), (4, 4), (-2, 4)]
@@ -198,8 +166,8 @@ def test_universal_boxes_do_not_suffice_in_the_fixed_variant():
 def test_conjecture_2_fixed_routes_have_unimodal_replacements():
     """Every covering route R from its first point s has an x-unimodal replacement from s (one
     of unimodal_from_route's candidates) that covers and has no more bends and no more length.
-    Checked, not proved (docs/optimal.md, Conjecture 2)."""
-    from normal_form import unimodal_from_route
+    Checked, not proved (docs/theory/, Conjecture 2)."""
+    from tests.theory.normal_form import unimodal_from_route
 
     routes = strictly = 0
     for P, ring, cols, R in _covering_routes(11):
@@ -224,7 +192,7 @@ def test_conjecture_2_fixed_routes_have_unimodal_replacements():
 
 @pytest.mark.parametrize("visibility", ["rect", "axis"])
 def test_lemma_7_from_the_leftmost_wall_a_staircase_is_as_good(visibility):
-    """docs/optimal.md, Lemma 7: for a route R from a start s on the leftmost wall, the eager
+    """docs/theory/wall-start-staircase.md, Lemma 7: for a route R from a start s on the leftmost wall, the eager
     follower of R is an x-monotone staircase from s with R's right end, no more bends, no more
     length, and it covers P if R does (in both models: nothing lies left of s)."""
     rng = random.Random(8)

@@ -1,21 +1,20 @@
-"""The prototypes of the optimal solver (tests/staircase_dp.py) against the brute force.
+"""The prototypes of the optimal solver (tests/theory/staircase_dp.py) against the brute force.
 
-The prototypes search restricted route shapes only, using Lemmas 1-3 of docs/optimal.md: x-monotone
+The prototypes search restricted route shapes only, using Lemmas 1-3 of docs/theory/: x-monotone
 staircases (float variant) and x-unimodal routes from the start (fixed variant). The exact brute
-force (tests/brute_optimal.py) searches every route. Equal bends and equal length on every
+force (tests/oracles/brute_optimal.py) searches every route. Equal bends and equal length on every
 polygon is the evidence for the two normal-form conjectures; every prototype route is also
 checked with the brute-force coverage checker. CI: 2,000 polygons per model (float) and 200
 polygons x 3 starts per model (fixed); the full sweep (ORTHOWATCH_SWEEP=full): 5,000 polygons of
 1-10 slabs per model, and 1,000 x 3 starts. The float staircases are also compared on the column
-polygons of tests/columns.py (wider height ranges, up to 14 columns): 150 ("rect") and 60
+polygons of tests/support/columns.py (wider height ranges, up to 14 columns): 150 ("rect") and 60
 ("axis") in CI, 1,500 per model in the full sweep.
 """
 
 from __future__ import annotations
 
 import logging
-import os
-import sys
+import random
 from collections import Counter
 from fractions import Fraction as Fr
 
@@ -23,15 +22,12 @@ import pytest
 
 import orthowatch  # only the polygon generator
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from brute_coverage import covers  # noqa: E402
-from brute_optimal import optimum  # noqa: E402
-from shapes import PLUS, STAIR, Z_POLY  # noqa: E402
-import random  # noqa: E402
-
-from columns import column_polygon  # noqa: E402
-from staircase_dp import best_staircase, best_staircase_axis, best_unimodal_from  # noqa: E402
-from sweep import FULL  # noqa: E402
+from tests.oracles.brute_coverage import covers
+from tests.oracles.brute_optimal import optimum
+from tests.support.columns import column_polygon
+from tests.support.shapes import PLUS, STAIR, Z_POLY
+from tests.support.sweep import FULL
+from tests.theory.staircase_dp import best_staircase, best_staircase_axis, best_unimodal_from
 
 log = logging.getLogger(__name__)
 SOLVERS = {"rect": best_staircase, "axis": best_staircase_axis}
@@ -121,7 +117,7 @@ def test_unimodal_routes_reach_the_fixed_optimum(visibility):
 
 def test_comb_of_route_facts():
     # route-facts.md fact 1: from (1, 1) under "axis", (1,1) -> (0,1) -> (7,1): one U-turn.
-    from shapes import COMB
+    from tests.support.shapes import COMB
 
     bends, length, route = best_unimodal_from(COMB, (1, 1), "axis")
     assert (bends, length) == (1, 8)

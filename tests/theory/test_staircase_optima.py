@@ -1,7 +1,7 @@
-"""Theorem 6 of docs/optimal.md: every optimal route of the float variant under "axis" is an
+"""Theorem 6 of docs/theory/: every optimal route of the float variant under "axis" is an
 x-monotone staircase.
 
-The exact brute force (tests/brute_optimal.py) is run twice per polygon: once over all routes,
+The exact brute force (tests/oracles/brute_optimal.py) is run twice per polygon: once over all routes,
 and once over the routes that are *not* x-monotone (its ``accept`` predicate), with the
 optimum's bends as the budget. Theorem 6 says the second search finds nothing as good: either no
 such route covers within the budget, or it is longer. Its visits are canonical (fewest reversals
@@ -16,16 +16,13 @@ route-facts.md (fact 1), which runs left and then right.
 from __future__ import annotations
 
 import logging
-import os
-import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import orthowatch  # only the polygon generator
 
-import orthowatch  # noqa: E402  (only the polygon generator)
-from brute_coverage import covers  # noqa: E402
-from brute_optimal import optimum, route_bends, route_length  # noqa: E402
-from columns import column_polygon  # noqa: E402
-from sweep import FULL  # noqa: E402
+from tests.oracles.brute_coverage import covers
+from tests.oracles.brute_optimal import optimum, route_bends, route_length
+from tests.support.columns import column_polygon
+from tests.support.sweep import FULL
 
 N_POLYGONS = 1200 if FULL else 200
 log = logging.getLogger(__name__)

@@ -1,8 +1,8 @@
-"""Lemma 8 of docs/optimal.md ("axis", float variant): switch staircases, checked exactly.
+"""Lemma 8 of docs/theory/ ("axis", float variant): switch staircases, checked exactly.
 
 From a covering route R and a vertex R(tau) where the horizontal segment at height y(tau) from
 lambda = (smallest x still to come) to phi = (largest x reached so far) lies in P,
-tests/normal_form.py builds the switch staircase: the lazy follower of R up to tau, that
+tests/theory/normal_form.py builds the switch staircase: the lazy follower of R up to tau, that
 segment, the eager follower from tau. Lemma 8 says every switch staircase lies in P, is
 x-monotone with R's x-extent, and has no more bends and no more length than R. That is checked
 here on random covering "axis" routes (U-turns included).
@@ -15,26 +15,24 @@ staircase.
 
 The third test measures the strong form of Conjecture 3, which is still open, directly: for
 every covering route, the shortest covering staircase with at most as many bends
-(tests/staircase_dp.py, with a bend budget) is no longer.
+(tests/theory/staircase_dp.py, with a bend budget) is no longer.
 """
 
 from __future__ import annotations
 
-import os
 import random
-import sys
 from fractions import Fraction as Fr
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import orthowatch  # only the polygon generator
 
-import orthowatch  # noqa: E402  (only the polygon generator)
-from brute_coverage import covers  # noqa: E402
-from brute_optimal import optimum, route_bends, route_length  # noqa: E402
-from end_constraints import as_fraction_ring, columns, covers_by_end_constraints, inside  # noqa: E402
-from normal_form import simplify, switch_staircases  # noqa: E402
-from staircase_dp import best_staircase_axis  # noqa: E402
-from sweep import FULL  # noqa: E402
-from test_normal_form import random_route  # noqa: E402
+from tests.oracles.brute_coverage import covers
+from tests.oracles.brute_optimal import optimum, route_bends, route_length
+from tests.support.sweep import FULL
+from tests.theory.end_constraints import (
+    as_fraction_ring, columns, covers_by_end_constraints, inside)
+from tests.theory.normal_form import simplify, switch_staircases
+from tests.theory.random_routes import random_route
+from tests.theory.staircase_dp import best_staircase_axis
 
 N_POLYGONS = 600 if FULL else 150
 
@@ -97,7 +95,7 @@ def test_switch_staircases_do_not_always_cover():
 
 def test_every_covering_route_has_a_staircase_no_worse():
     """By hand: all of 1,120 routes here and 2,533 more on column polygons of up to 8 columns
-    (tests/columns.py)."""
+    (tests/support/columns.py)."""
     routes, cheaper, budget = 0, 0, {}
     for P, ring, cols, R in _covering_axis_routes(5):
         bends, length = route_bends(R), route_length(R)

@@ -1,4 +1,4 @@
-"""Lemma 9 of docs/optimal.md ("axis", float variant): the turns of an optimal route, checked.
+"""Lemma 9 of docs/theory/ ("axis", float variant): the turns of an optimal route, checked.
 
 A *right turn* of a route is a maximal part Q of it on one line x = m (a vertical path, or a
 single point for a horizontal U-turn) between a horizontal segment arriving from the left and one
@@ -19,20 +19,18 @@ so the condition matters.
 from __future__ import annotations
 
 import logging
-import os
 import random
-import sys
 from fractions import Fraction as Fr
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import orthowatch  # only the polygon generator
 
-import orthowatch  # noqa: E402  (only the polygon generator)
-from brute_coverage import covers  # noqa: E402
-from brute_optimal import route_bends, route_length  # noqa: E402
-from end_constraints import as_fraction_ring, columns, covers_by_end_constraints, inside  # noqa: E402
-from normal_form import simplify  # noqa: E402
-from sweep import FULL  # noqa: E402
-from test_normal_form import random_route  # noqa: E402
+from tests.oracles.brute_coverage import covers
+from tests.oracles.brute_optimal import route_bends, route_length
+from tests.support.sweep import FULL
+from tests.theory.end_constraints import (
+    as_fraction_ring, columns, covers_by_end_constraints, inside)
+from tests.theory.normal_form import simplify
+from tests.theory.random_routes import random_route
 
 N_POLYGONS = 600 if FULL else 150
 log = logging.getLogger(__name__)

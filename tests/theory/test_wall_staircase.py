@@ -1,7 +1,7 @@
-"""The compact state of docs/optimal.md, Lemma 7 ("axis", a start on the leftmost wall),
+"""The compact state of docs/theory/wall-start-staircase.md, Lemma 7 ("axis", a start on the leftmost wall),
 checked against the exact brute force.
 
-tests/wall_staircase.py solves the reduced problem of Lemma 7 (the best covering staircase from
+tests/theory/wall_staircase.py solves the reduced problem of Lemma 7 (the best covering staircase from
 the wall) by a programme whose state keeps only the current height and the lowest and highest
 heights still to visit. It must equal the brute force (which searches every route, not only
 staircases) in bends and length, and its route must start at s and cover. CI: 150 polygons x 2
@@ -10,18 +10,15 @@ starts; the full sweep: 600 x 2.
 
 from __future__ import annotations
 
-import os
-import sys
 from fractions import Fraction as Fr
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import orthowatch  # only the polygon generator
 
-import orthowatch  # noqa: E402  (only the polygon generator)
-from brute_coverage import covers  # noqa: E402
-from brute_optimal import optimum, route_bends, route_length  # noqa: E402
-from end_constraints import as_fraction_ring  # noqa: E402
-from sweep import FULL  # noqa: E402
-from wall_staircase import best_staircase_from_wall  # noqa: E402
+from tests.oracles.brute_coverage import covers
+from tests.oracles.brute_optimal import optimum, route_bends, route_length
+from tests.support.sweep import FULL
+from tests.theory.end_constraints import as_fraction_ring
+from tests.theory.wall_staircase import best_staircase_from_wall
 
 N_POLYGONS = 600 if FULL else 150
 

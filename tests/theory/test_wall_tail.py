@@ -1,26 +1,23 @@
-"""Theorem 4 of docs/optimal.md ("axis", a start on the leftmost wall), checked on its own.
+"""Theorem 4 of docs/theory/ ("axis", a start on the leftmost wall), checked on its own.
 
-tests/wall_tail.py prices Theorem 4's candidates (a chain route with tail (i) or (ii), over every
+tests/theory/wall_tail.py prices Theorem 4's candidates (a chain route with tail (i) or (ii), over every
 end) with a plain programme over every polygon height. It must equal the (x, z, lo, hi)
-programme of Lemma 7 (tests/wall_staircase.py, the best covering staircase, found by a
+programme of Lemma 7 (tests/theory/wall_staircase.py, the best covering staircase, found by a
 different state) and the exact brute force; without tail (ii) it must not. CI: 160 polygons x 5
 wall starts; the full sweep: 640.
 """
 
 from __future__ import annotations
 
-import os
-import sys
 from fractions import Fraction
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import orthowatch  # only the polygon generator
 
-import orthowatch  # noqa: E402  (only the polygon generator)
-import wall_tail  # noqa: E402
-from brute_optimal import optimum  # noqa: E402
-from end_constraints import as_fraction_ring  # noqa: E402
-from sweep import FULL  # noqa: E402
-from wall_staircase import best_staircase_from_wall  # noqa: E402
+from tests.oracles.brute_optimal import optimum
+from tests.support.sweep import FULL
+from tests.theory import wall_tail
+from tests.theory.end_constraints import as_fraction_ring
+from tests.theory.wall_staircase import best_staircase_from_wall
 
 N_POLYGONS = 640 if FULL else 160
 

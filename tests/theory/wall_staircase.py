@@ -1,4 +1,4 @@
-"""The reduced problem of docs/optimal.md, Lemma 7, under "axis": the best covering staircase
+"""The reduced problem of docs/theory/wall-start-staircase.md, Lemma 7, under "axis": the best covering staircase
 from a start s on the leftmost wall, as an exact programme with a compact state.
 
 Lemma 7 says some optimal route from s is an x-monotone staircase going right. Nothing lies
@@ -17,7 +17,7 @@ to z' visits [min(z, z'), max(z, z')]; a step right adds the heights that fall d
 watch); the best over all b is the optimum.
 
 Polynomial (O(k h^3) states per end for k columns and h heights), not near-linear: a prototype
-that checks the state, not the shipped algorithm. tests/test_wall_staircase.py compares it with
+that checks the state, not the shipped algorithm. tests/theory/test_wall_staircase.py compares it with
 the exact brute force. Fractions throughout; standard library only.
 """
 
@@ -26,7 +26,7 @@ from __future__ import annotations
 import heapq
 from fractions import Fraction
 
-from end_constraints import _column_at, _corridor, columns
+from tests.theory.end_constraints import _column_at, _corridor, columns
 
 __all__ = ["best_staircase_from_wall"]
 

@@ -1,4 +1,4 @@
-"""Theorem 4 of docs/optimal.md ("axis", a start on the leftmost wall) as a plain programme.
+"""Theorem 4 of docs/theory/ ("axis", a start on the leftmost wall) as a plain programme.
 
 Lemma 7 makes the optimum from a start s on the leftmost wall a staircase going right, to some
 end b. Theorem 4 says what that staircase looks like: a *chain route* (a free staircase from s
@@ -16,15 +16,15 @@ route's bends and length at one column:
 For b = x_max nothing is left to watch; for b = x_min the route is a vertical path at x_min.
 This module prices every candidate with an exact chain programme over the grid of polygon
 heights (O(k h^2), Fractions), not with Theorem 2's entries: it checks the theorem, not the
-linear algorithm. tests/test_wall_tail.py compares it with the (x, z, lo, hi) programme of
-tests/wall_staircase.py and with the exact brute force. Standard library only.
+linear algorithm. tests/theory/test_wall_tail.py compares it with the (x, z, lo, hi) programme of
+tests/theory/wall_staircase.py and with the exact brute force. Standard library only.
 """
 
 from __future__ import annotations
 
 from fractions import Fraction
 
-from end_constraints import _corridor, columns
+from tests.theory.end_constraints import _corridor, columns
 
 __all__ = ["best_from_wall_by_tails"]
 

@@ -1,7 +1,7 @@
 // Solves the U polygon under "rect" with the installed header-only orthowatch and checks the
 // route. Exit status 0 only when the route is exactly (1,1)-(2,1).
 //
-// Worked out from docs/paper-algorithm.md: the slabs are [0,1]x[0,3], [1,2]x[0,1], [2,3]x[0,3];
+// Worked out from docs/theory/paper-method.md: the slabs are [0,1]x[0,3], [1,2]x[0,1], [2,3]x[0,3];
 // they form one balanced group with corridor [0,1], so y_1 = M_1 = 1 and Pi = (0,1), (3,1).
 // Left cut: slab 0 has hi_0 = 3 >= hi_1 = 1, so a = x_1 = 1. Right cut: slab 2 has
 // hi_2 = 3 >= hi_1 = 1, so b = x_2 = 2. One group and a <= b: the route is (1,1), (2,1).

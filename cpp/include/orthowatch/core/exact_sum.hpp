@@ -71,7 +71,7 @@ class exact_sum {
   // [2^52, 2^53], where the doubles are exactly the integers, so v + 1.5 * 2^52 - 1.5 * 2^52 == v
   // holds for integer v and for no other; a NaN fails it, and larger values and infinities fail
   // the magnitude test. Gives up (adding nothing) at the first block that fails, so that other
-  // inputs lose little before the general path.
+  // inputs lose little before the general case.
   template <class Point>
   bool add_polyline_small_integers(const Point* p, std::size_t n) {
     if (n == 0) return false;
@@ -127,7 +127,7 @@ class exact_sum {
   // The common case of add_polyline without a branch per step: lane 0 sums |dx|, lane 1 |dy|,
   // and the rounding error of every addition is OR-ed into one register (an exact addition's
   // error is +0, no bits set; an overflow's is NaN). If anything rounded, nothing is added and
-  // the caller takes the step-by-step path. Either way the sum is the exact length: the order of
+  // the caller takes the step-by-step loop. Either way the sum is the exact length: the order of
   // exact additions does not matter.
   template <class Point>
   bool add_polyline_exact_in_pairs(const Point* p, std::size_t n) {

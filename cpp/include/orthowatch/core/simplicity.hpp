@@ -2,8 +2,8 @@
 // orthowatch — O(n log n) simplicity test for normalised orthogonal rings.
 //
 // Used to classify a polygon that fails the O(n) x-monotone test: if two non-adjacent edges meet,
-// the polygon is not simple (self-intersection); otherwise it is simple but not x-monotone. It works
-// for any orthogonal ring, not only x-monotone ones.
+// the polygon is not simple (self-intersection); otherwise it is simple but not x-monotone. It
+// works for any orthogonal ring, not only x-monotone ones.
 #pragma once
 
 #include <algorithm>

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // orthowatch — the region of P seen from a route, as orthogonal polygons (no CGAL here).
 //
-// Derivation (docs/theory/exact-verification.md has it in full). Write V(s) for the points of P seen from a route
-// segment s, and use the vertical decomposition D_v (cells bounded above and below by polygon edges)
-// and the horizontal decomposition D_h (the same with x and y exchanged).
+// Derivation (docs/theory/exact-verification.md has it in full). Write V(s) for the points of P
+// seen from a route segment s, and use the vertical decomposition D_v (cells bounded above and
+// below by polygon edges) and the horizontal decomposition D_h (the same with x and y exchanged).
 // - "axis", s horizontal at height y: q is seen iff its vertical chord meets s or its horizontal
 //   chord does. The vertical chords through the points of s are, up to the chords on cut lines
 //   (which have zero area), the cells of D_v that s runs through, clipped to s's x-range; the

@@ -8,8 +8,8 @@
 // Validation is one O(n) walk: from the leftmost vertical edge, walk the upper and the lower chain
 // (each must move right on every horizontal edge) and merge them by x, requiring the upper chain
 // strictly above the lower one at every x in between and both to end on one vertical edge at the
-// largest x. That is exactly "simple and x-monotone". Only when it fails do we pay O(n log n) to tell a self-intersection from a
-// simple polygon that is not x-monotone.
+// largest x. That is exactly "simple and x-monotone". Only when it fails do we pay O(n log n) to
+// tell a self-intersection from a simple polygon that is not x-monotone.
 #pragma once
 
 #include <algorithm>
@@ -96,7 +96,7 @@ struct chain_walk {
 
 // Where both chains stand in the merge: their current horizontal edges and, loaded one step
 // early, the next ones. With the next edges in registers, a step is a selection between values
-// already there and the loads stay off the loop's critical path.
+// already there and the loads stay off the loop's critical dependency chain.
 template <class Up, class Low>
 struct merge_position {
   Up up;

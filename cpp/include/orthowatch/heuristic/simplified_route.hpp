@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // orthowatch — algorithm="heuristic": the paper's route, then simplified greedily while an exact
 // coverage test (covers.hpp) says it still covers. Best effort: it never returns a route that
-// does not cover, and never one worse than the paper's, but it is not optimal (docs/theory/heuristic.md
-// measures the gap to the exact optimum).
+// does not cover, and never one worse than the paper's, but it is not optimal
+// (docs/theory/heuristic.md measures the gap to the exact optimum).
 //
 // Moves, each kept only when the new route covers P and has fewer bends, or as many and is
 // exactly shorter:

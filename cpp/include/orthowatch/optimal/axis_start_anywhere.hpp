@@ -2,16 +2,17 @@
 // orthowatch — algorithm="optimal" for visibility "axis" from any start point (fixed variant):
 // the exact programme of docs/theory/axis-start-anywhere.md, Theorem 8.
 //
-// Starts on an end wall have Theorem 4's O(n) solver (axis_start_on_end_wall.hpp). For every other start
-// no normal form is proved, so this programme searches every route (detail/grid_search.hpp, on
-// the grid of Lemma 3), with Lemma 13 as the coverage test: a connected route with x-extent
+// Starts on an end wall have Theorem 4's O(n) solver (axis_start_on_end_wall.hpp). For every other
+// start no normal form is proved, so this programme searches every route (detail/grid_search.hpp,
+// on the grid of Lemma 3), with Lemma 13 as the coverage test: a connected route with x-extent
 // [a, b] covers iff the slabs left of a and right of b nest and it meets four horizontal watch
 // segments (two heights per end, each within the reach of its chord). The set met is a 4-bit
 // mask.
 //
 // Cost: O(S log S) for the S states reached, at most 256 per grid point per pair of ends:
 // polynomial, not near-linear. The search gives up with invalid_argument_error after
-// `axis_start_anywhere_max_steps` steps; a reached state costs about 40 bytes until its pair is done.
+// `axis_start_anywhere_max_steps` steps; a reached state costs about 40 bytes until its pair is
+// done.
 #pragma once
 
 #include <cstddef>
@@ -92,9 +93,9 @@ class watch_coverage {
 namespace optimal {
 
 // An optimal route (fewest bends, then least length) under "axis" that starts at `start`, a
-// point of P, for a validated x-monotone polygon given by its slabs (docs/theory/axis-start-anywhere.md, Theorem 8
-// in general; Theorem 4's O(n) solver for a start on an end wall). Throws
-// invalid_argument_error once the programme has taken `max_steps` steps.
+// point of P, for a validated x-monotone polygon given by its slabs
+// (docs/theory/axis-start-anywhere.md, Theorem 8 in general; Theorem 4's O(n) solver for a start on
+// an end wall). Throws invalid_argument_error once the programme has taken `max_steps` steps.
 inline route axis_start_anywhere(const slabs& s, point start,
                                 std::size_t max_steps = axis_start_anywhere_max_steps) {
   if (std::optional<route> on_wall = axis_start_on_end_wall(s, start)) return std::move(*on_wall);

@@ -173,7 +173,7 @@ class wall_chain : chain_state {
     for (const entry_view& v : live_views()) offer(from_entry(v, v.nearest(), k + 1, 0));
   }
 
-  // b = x_min (every slab nests): a vertical path at x_min from s.y through I_0.
+  // b = x_min (every slab nests): a vertical segment at x_min from s.y through I_0.
   void consider_start_wall() {
     const double r0 = s_.lo.front(), r1 = s_.hi.front(), x = s_.x.front();
     wall_candidate c = from_entry(start_view(), start_y_, 1, 0);
@@ -191,7 +191,7 @@ class wall_chain : chain_state {
     offer(c);
   }
 
-  // Tail (i) for b = x_t: the chain route crosses slab t - 1 at z, then at x_t a vertical path
+  // Tail (i) for b = x_t: the chain route crosses slab t - 1 at z, then at x_t a vertical segment
   // visits r0 and r1 of R = I_t. On an entry the length plus the sweep is linear or concave
   // between its ends and r0, r1, so those heights suffice.
   void consider_sweep_at_end(std::size_t t) {
@@ -314,8 +314,8 @@ class wall_chain : chain_state {
 namespace optimal {
 
 // An optimal route under "axis" from `start` (fixed variant) if the start lies on the leftmost
-// or the rightmost wall of the slabs (docs/theory/axis-start-on-wall.md, Theorem 4); std::nullopt for other
-// starts, for which nothing is proved yet. The start must be a point of P.
+// or the rightmost wall of the slabs (docs/theory/axis-start-on-wall.md, Theorem 4); std::nullopt
+// for other starts, for which nothing is proved yet. The start must be a point of P.
 inline std::optional<route> axis_start_on_end_wall(const slabs& s, point start) {
   const auto on_wall = [&](double x, double lo, double hi) {
     return start.x == x && lo <= start.y && start.y <= hi;

@@ -8,8 +8,8 @@
 //   four horizontal *watch segments*: the bottom and the top height of the slab just left of
 //   x_a, each from x_a as far right as its chord reaches, and the mirror image at x_b;
 // - Lemma 3: the route's vertices can be polygon coordinates.
-// So, per pair of ends, the optimum is a shortest path, fewest bends then least length, over the
-// states (boundary c, polygon height v, watch segments met, last move), where a move goes one
+// So, per pair of ends, the optimum is a cheapest walk, fewest bends then least length, through
+// the states (boundary c, polygon height v, watch segments met, last move), where a move goes one
 // height up or down along x = x_c or one slab to the right. Theorem 5 gives the optimum's bend
 // count in O(n) beforehand (the "rect" optimum's), so no state with more bends is queued.
 //
@@ -425,8 +425,8 @@ inline bool watch_bound_at_least(const slabs& s, std::size_t a, std::size_t b,
 namespace optimal {
 
 // An optimal route (fewest bends, then least length) under "axis", float variant, for a
-// validated x-monotone polygon given by its slabs (docs/theory/axis-float-programme.md, Theorem 7). Throws
-// invalid_argument_error once the programme has taken `max_steps` steps.
+// validated x-monotone polygon given by its slabs (docs/theory/axis-float-programme.md, Theorem 7).
+// Throws invalid_argument_error once the programme has taken `max_steps` steps.
 inline route axis_without_start(const slabs& s,
                                 std::size_t max_steps = axis_without_start_max_steps) {
   const detail::height_grid g(s);

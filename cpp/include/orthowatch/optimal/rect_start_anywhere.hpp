@@ -2,8 +2,9 @@
 // orthowatch — algorithm="optimal" for visibility "rect" from any start point (fixed variant):
 // the exact programme of docs/theory/rect-start-anywhere.md, Theorem 9.
 //
-// Starts that see all of P on one side of them have Theorem 3's O(n) solver (rect_start_in_end_box.hpp). For
-// every other start no normal form is proved, so this programme searches every route
+// Starts that see all of P on one side of them have Theorem 3's O(n) solver
+// (rect_start_in_end_box.hpp). For every other start no normal form is proved, so this programme
+// searches every route
 // (detail/grid_search.hpp, on the grid of Lemma 3), with Lemma 1 as the coverage test: a
 // connected route with x-extent [a, b] covers iff the slabs left of a and right of b nest and it
 // meets each one's rectangle W_t = [a, X_t] x I_t (mirrored on the right). Lemma 14: along the

@@ -51,8 +51,8 @@ namespace optimal {
 
 // An optimal route from `start` (fixed variant) under "rect" if the start sees all of P on one
 // side of it, that is lies in U_L = [x_min, A] x I_first or in U_R = [B, x_max] x I_last
-// (docs/theory/rect-start-in-box.md, Theorem 3); std::nullopt for other starts, for which nothing is proved yet.
-// The start must be a point of P (check_start checks that it is on the boundary).
+// (docs/theory/rect-start-in-box.md, Theorem 3); std::nullopt for other starts, for which nothing
+// is proved yet. The start must be a point of P (check_start checks that it is on the boundary).
 inline std::optional<route> rect_start_in_end_box(const slabs& s, point start) {
   if (detail::in_left_box(s, start)) return detail::optimal_from_left_box(s, start);
   if (!detail::in_right_box(s, start)) return std::nullopt;

@@ -15,8 +15,8 @@
 // columns between A and B, a virtual column holding I_last. Changing height between two real
 // columns costs two bends (H V H), between a virtual and a real column one (the route starts or
 // ends with a vertical segment), and |z_c - z_{c+1}| of length. window_staircase solves this
-// chain exactly in O(k) for k columns (docs/theory/chain-programme-linear.md, Theorem 2), with exact lengths; so the
-// whole solve is O(n) after the slab decomposition.
+// chain exactly in O(k) for k columns (docs/theory/chain-programme-linear.md, Theorem 2), with
+// exact lengths; so the whole solve is O(n) after the slab decomposition.
 #pragma once
 
 #include <cstddef>

@@ -33,9 +33,9 @@ struct leg {
 };
 
 // The untrimmed chain of legs as a polyline (points 2i, 2i+1 = leg i) with positions on it.
-class leg_path {
+class leg_polyline {
  public:
-  explicit leg_path(const std::vector<leg>& legs) {
+  explicit leg_polyline(const std::vector<leg>& legs) {
     pts_.reserve(2 * legs.size());
     for (const leg& l : legs) {
       pts_.push_back({l.x_from, l.y});
@@ -156,7 +156,7 @@ inline route path_polygon_route(const ring& r, visibility vis,
     legs.insert(legs.end(), rl.legs.begin(), rl.legs.end());
     k = end + 1;
   }
-  const detail::leg_path pi(legs);
+  const detail::leg_polyline pi(legs);
   detail::trimmed_stretch t{pi.first(), pi.last()};
   if (vis == visibility::rect)  // the first leg is the first run's first group, the last likewise
     t = {pi.on_leg(0, start_cut), pi.on_leg(legs.size() - 1, end_cut)};

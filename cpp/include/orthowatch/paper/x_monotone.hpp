@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // orthowatch — algorithm="paper": the seed paper's route for x-monotone orthogonal polygons,
 // with the corrections that make it cover P. docs/theory/paper-method.md is the contract this file
-// implements rule by rule; docs/theory/paper-errata.md explains every deviation from the printed paper.
+// implements rule by rule; docs/theory/paper-errata.md explains every deviation from the printed
+// paper.
 #pragma once
 
 #include <algorithm>
@@ -162,11 +163,11 @@ inline std::vector<point> polyline_stretch(const std::vector<point>& pts,
   return out;
 }
 
-// The untrimmed path Pi and the arithmetic of positions along it.
-class align_path {
+// The untrimmed polyline Pi and the arithmetic of positions along it.
+class align_polyline {
  public:
   // The heights are found on the way (align_height), without a buffer of their own.
-  explicit align_path(const group_table& groups) : groups_(&groups) {
+  explicit align_polyline(const group_table& groups) : groups_(&groups) {
     pts_.reserve(2 * groups.size());  // not resize: zero-filling first would be a second pass
     for (std::size_t g = 0; g < groups.size(); ++g) {
       const double y = align_height(groups, g);
@@ -249,11 +250,11 @@ class align_path {
 
 // The float route T as a stretch [from, to] of Pi (section 5 of docs/theory/paper-method.md).
 struct trimmed_stretch {
-  align_path::position from, to;
+  align_polyline::position from, to;
 };
 
 // Algorithm 2, corrected (section 5 of docs/theory/paper-method.md). a and b are the paper's cuts.
-inline trimmed_stretch trim(const align_path& pi, visibility vis, double a, double b) {
+inline trimmed_stretch trim(const align_polyline& pi, visibility vis, double a, double b) {
   if (vis == visibility::axis) return {pi.first(), pi.last()};  // no sound cut exists in general
   const std::size_t k = pi.groups();
   if (k == 1) {
@@ -277,8 +278,8 @@ inline std::vector<point> joined(std::vector<point> a, const std::vector<point>&
 }
 
 // Section 6: start at s, drop vertically onto Pi, then run along Pi so that T is traversed.
-inline route fixed_route(const align_path& pi, const trimmed_stretch& t, point s) {
-  const align_path::position p = pi.attach(s.x, s.y);
+inline route fixed_route(const align_polyline& pi, const trimmed_stretch& t, point s) {
+  const align_polyline::position p = pi.attach(s.x, s.y);
   const std::vector<point> start{s};
   if (!pi.before(t.from, p))  // p at or before A
     return normalised_route(joined(start, pi.forward(p, t.to)));
@@ -295,7 +296,7 @@ inline route paper_route_from_scan(paper_scan& scan, visibility vis,
                                    const std::optional<point>& start) {
   double a, b;
   const group_table groups = scan.finish(a, b);
-  align_path pi(groups);
+  align_polyline pi(groups);
   const trimmed_stretch t = trim(pi, vis, a, b);
   if (start) return fixed_route(pi, t, *start);
   return route{std::move(pi).take_normalised(t.from, t.to)};
@@ -307,7 +308,8 @@ namespace paper {
 
 // The paper's route for a validated x-monotone polygon given by its slabs. `start`, if given, must
 // lie on the boundary of P (the caller checks).
-inline route x_monotone_route(const slabs& s, visibility vis, const std::optional<point>& start = {}) {
+inline route x_monotone_route(const slabs& s, visibility vis,
+                              const std::optional<point>& start = {}) {
   detail::paper_scan scan(s.size());
   for (std::size_t t = 0; t < s.size(); ++t) scan(s.x[t], s.x[t + 1], s.lo[t], s.hi[t]);
   return detail::paper_route_from_scan(scan, vis, start);
@@ -315,7 +317,8 @@ inline route x_monotone_route(const slabs& s, visibility vis, const std::optiona
 
 // The paper's route straight from a ring: validation, slabs and the scan in one pass, no slab
 // arrays. Throws like decompose_x_monotone, then invalid_start_error for a bad start.
-inline route x_monotone_route(const ring& r, visibility vis, const std::optional<point>& start = {}) {
+inline route x_monotone_route(const ring& r, visibility vis,
+                              const std::optional<point>& start = {}) {
   detail::paper_scan scan(r.size() / 2);  // a ring of n vertices has at most n/2 - 1 slabs
   scan.scan_ring(r);
   if (start) check_start(r, *start);

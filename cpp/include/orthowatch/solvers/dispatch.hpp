@@ -58,7 +58,8 @@ inline std::optional<framed_route> solve_in_frame(const ring& r, const std::opti
     if (allowed == rows_allowed::linear_only && row.default_max_steps != 0) continue;
     if (not_x_monotone && row.shape == polygon_class::x_monotone) continue;
     try {
-      if (std::optional<route> found = row.run(in, options.max_steps.value_or(row.default_max_steps)))
+      const std::size_t max_steps = options.max_steps.value_or(row.default_max_steps);
+      if (std::optional<route> found = row.run(in, max_steps))
         return framed_route{std::move(*found), &row};
     } catch (const not_path_polygon_error&) {
       throw;
@@ -102,7 +103,8 @@ inline solution paper_solution(const double* xy, std::size_t n, const solve_opti
   // that usually stops early); looking for a horizontal path dual would cost O(n log n) on
   // every input.
   const bool x_monotone = in_x && in_x->row->shape == polygon_class::x_monotone;
-  if (x_monotone && !is_y_monotone(r)) return {std::move(in_x->found), orientation::x, paper, in_x->row};
+  if (x_monotone && !is_y_monotone(r))
+    return {std::move(in_x->found), orientation::x, paper, in_x->row};
   try {
     framed_route in_y = *solve_in_y_frame(xy, n, options, paper);
     if (!in_x || better(in_y.found, in_x->found))

@@ -3,8 +3,9 @@
 // polygon, with CGAL's exact kernel and Boolean set operations (target orthowatch::verify).
 //
 // The seen region is built as rectangles by coverage/seen_region.hpp (the derivation is there
-// and in docs/theory/exact-verification.md); here it is joined with CGAL's Boolean set operations, strip by strip, and
-// compared with P. All coordinates involved are input coordinates, held exactly by Epeck.
+// and in docs/theory/exact-verification.md); here it is joined with CGAL's Boolean set operations,
+// strip by strip, and compared with P. All coordinates involved are input coordinates, held exactly
+// by Epeck.
 #pragma once
 
 #include <CGAL/Boolean_set_operations_2.h>

@@ -19,7 +19,8 @@
 namespace orthowatch {
 namespace detail {
 
-// The chain programme (docs/theory/chain-programme-linear.md, Theorem 2). Columns of the chain: 0 = {I_first},
+// The chain programme (docs/theory/chain-programme-linear.md, Theorem 2). Columns of the chain: 0 =
+// {I_first},
 // 1..k = slabs first..first+k-1, k + 1 = {I_last}; a height change into a column costs 2 bends
 // (1 into column 1 and into {I_last}: the route starts or ends with the vertical) and its
 // vertical distance.

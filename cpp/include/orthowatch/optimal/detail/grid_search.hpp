@@ -4,7 +4,7 @@
 //
 // Lemma 3: some optimal route from s has its vertices on the grid of the polygon's coordinates
 // and s's. So per pair of grid x-values a <= s.x <= b, the optimum with x-extent [a, b] is a
-// shortest path, fewest bends then least length, over the states (grid point, last move, whether
+// cheapest walk, fewest bends then least length, through the states (grid point, last move, whether
 // x = a and x = b were reached, what the route has met so far), where a move goes to a
 // neighbouring grid point inside P. What "met" means is the model's coverage test, a `Coverage`
 // class (axis_start_anywhere.hpp: Lemma 13's four watch segments; rect_start_anywhere.hpp: Lemma

@@ -1,0 +1,2 @@
+"""API contract tests: inputs, errors, the command line, generate, decompose, verify, stubs,
+the CMake package."""

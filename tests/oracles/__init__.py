@@ -1,0 +1,1 @@
+"""The independent brute forces (no orthowatch code) and their self-tests."""

@@ -1,0 +1,1 @@
+"""Solver tests: each algorithm against the brute forces, the references and stored routes."""

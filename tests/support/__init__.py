@@ -1,0 +1,1 @@
+"""Generic helpers: sweep sizing and comparisons, hand polygons, polygon families."""

@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 
 import orthowatch
+from tests.support.version import PROJECT_VERSION
 
 from tests.support.shapes import NEITHER
 
@@ -223,7 +224,10 @@ def test_version():
     proc = run("--version")
     assert proc.returncode == 0
     assert proc.stdout.strip() == f"orthowatch {orthowatch.__version__}"
-    assert orthowatch.__version__ == "0.1.0"
+    assert orthowatch.__version__ == PROJECT_VERSION  # the CMake project version, via the core
+    from importlib.metadata import version
+
+    assert version("orthowatch") == PROJECT_VERSION  # the wheel's metadata, read from CMake
 
 
 def test_console_script_entry_point_is_the_same_main():

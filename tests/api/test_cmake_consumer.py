@@ -16,6 +16,8 @@ from pathlib import Path
 
 import pytest
 
+from tests.support.version import MAJOR_MINOR, PROJECT_VERSION
+
 REPO = Path(__file__).resolve().parents[2]
 CONSUMER = Path(__file__).resolve().parent / "cmake_consumer"
 FIND_LINE = "find_package(orthowatch 0.1 REQUIRED)"
@@ -76,7 +78,8 @@ def test_install_layout(prefix):
     cmake_dir = configs[0].parent
     for name in ("orthowatchConfigVersion.cmake", "orthowatchTargets.cmake"):
         assert (cmake_dir / name).is_file()
-    assert 'PACKAGE_VERSION "0.1.0"' in (cmake_dir / "orthowatchConfigVersion.cmake").read_text()
+    version_file = (cmake_dir / "orthowatchConfigVersion.cmake").read_text()
+    assert f'PACKAGE_VERSION "{PROJECT_VERSION}"' in version_file
 
 
 def test_the_gpl_verifier_installs_only_with_cgal(prefix, tmp_path):
@@ -126,11 +129,11 @@ def test_incompatible_version_is_rejected(prefix, tmp_path, version):
     out = proc.stdout + proc.stderr
     # It failed because of the version (the package itself was found), not for another reason.
     assert f'requested version "{version}"' in out, out
-    assert "0.1.0" in out, out
+    assert PROJECT_VERSION in out, out
 
 
 def test_compatible_version_requests_are_accepted(prefix, tmp_path):
-    for i, version in enumerate(["0.1.0", "0.1", "0.1.0 EXACT"]):
+    for i, version in enumerate([PROJECT_VERSION, MAJOR_MINOR, f"{PROJECT_VERSION} EXACT"]):
         source = tmp_path / f"consumer{i}"
         shutil.copytree(CONSUMER, source)
         cmakelists = source / "CMakeLists.txt"

@@ -7,8 +7,15 @@
 
 A polygon file is JSON ``{"vertices": [[x, y], ...]}`` or a GeoJSON Polygon / Feature; a route
 file is JSON ``{"route": [[x, y], ...]}`` (``solve --json`` output as is) or a GeoJSON
-LineString / Point / Feature; ``-`` reads stdin. ``verify`` exits with status 0 whether or not the
-route covers. Bad input prints one line on stderr and exits with status 2.
+LineString / Point / Feature; ``-`` reads stdin.
+
+``solve --json`` prints one line: ``{"route": [[x, y], ...], "bends": int, "length": number,
+"visibility": str, "algorithm": str, "orientation": "x" | "y", "solver": str,
+"proven_optimal": bool}`` (``solver`` names the row of the solver table that ran).
+``verify --json`` prints ``{"covers": bool, "uncovered_area": number, "uncovered": [GeoJSON
+Polygon geometries], "witness": [x, y] | null}``. ``verify`` exits with status 0 whether or not
+the route covers. ``solvers`` prints the solver table. Bad input prints one line on stderr and
+exits with status 2.
 """
 
 from __future__ import annotations

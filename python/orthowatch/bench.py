@@ -21,9 +21,9 @@ polygons each (C / 5 from 10^5; "rect", no start), how often the paper's route h
 than ``algorithm="optimal"`` (and how many more), how often it has as many bends but is longer
 (and the mean relative excess), and both C++ times with the optimum's time per vertex; and the
 time of ``algorithm="optimal"`` from the lowest vertex of the leftmost wall (a start that sees
-all of P on one side of it: docs/theory/rect-start-in-box.md, Theorem 3). A second table does the same under
-"axis" from that start (docs/theory/axis-start-on-wall.md, Theorem 4), the paper's route also from it. A third
-does the same under "axis" without a start (Theorem 7, an exact polynomial programme, with a
+all of P on one side of it: docs/theory/rect-start-in-box.md, Theorem 3). A second table does
+the same under "axis" from that start (docs/theory/axis-start-on-wall.md, Theorem 4), the
+paper's route also from it. A third does the same under "axis" without a start (Theorem 7, an exact polynomial programme, with a
 step limit of 64 steps per vertex, raised from the default 2^25 so that 10^7 vertices are
 measured; a size whose polygons all exceed it prints that they were refused). The last two do
 the same from a start in neither of Theorem 3's boxes (an edge midpoint whose height is outside
@@ -166,8 +166,8 @@ def _exact_length(points: np.ndarray) -> Fraction:
 
 
 def _wall_vertex(vertices: np.ndarray) -> Tuple[float, float]:
-    """The lowest vertex of the leftmost wall: a start in U_L (docs/theory/rect-start-in-box.md, Theorem 3) and
-    on the wall (Theorem 4)."""
+    """The lowest vertex of the leftmost wall: a start in U_L (docs/theory/rect-start-in-box.md,
+    Theorem 3) and on the wall (Theorem 4)."""
     x_min = vertices[:, 0].min()
     return float(x_min), float(vertices[vertices[:, 0] == x_min, 1].min())
 
@@ -255,15 +255,15 @@ def optimal_table(sizes: List[int], count: int) -> None:
             tally.add(_core.solve(vertices, "rect", "optimal", None, "x"),
                       _core.solve(vertices, "rect", "paper", None, "x"),
                       _numpy_pass(vertices))
-            t_wall += _core.solve(vertices, "rect", "optimal", _wall_vertex(vertices),
-                                        "x")[5]
+            t_wall += _core.solve(vertices, "rect", "optimal", _wall_vertex(vertices), "x")[5]
         print(f"{tally.row(n, polygons)} {t_wall / polygons * 1e3:>13.3f} {tally.ratio()}",
               flush=True)
 
 
 def optimal_axis_table(sizes: List[int], count: int) -> None:
     """The paper's route against the optimum under "axis" from the lowest vertex of the leftmost
-    wall (docs/theory/axis-start-on-wall.md, Theorem 4), both from that start, on generated polygons."""
+    wall (docs/theory/axis-start-on-wall.md, Theorem 4), both from that start, on generated
+    polygons."""
     from . import _core
 
     print(f"orthowatch.bench --optimal: visibility=axis, start = the lowest vertex of the "
@@ -307,7 +307,7 @@ def optimal_axis_float_table(sizes: List[int], count: int) -> None:
         for vertices in _generated(n, polygons):
             try:
                 optimal = _core.solve(vertices, "axis", "optimal", None, "x",
-                                            max(2**25, _AXIS_FLOAT_STEPS_PER_VERTEX * n))
+                                      max(2**25, _AXIS_FLOAT_STEPS_PER_VERTEX * n))
             except InvalidArgumentError:  # beyond the programme's step limit
                 refused += 1
                 continue

@@ -1,4 +1,5 @@
-"""Pure-Python reference for ``algorithm="paper"`` (docs/theory/paper-method.md, sections 1-6 and 8).
+"""Pure-Python reference for ``algorithm="paper"`` (docs/theory/paper-method.md, sections 1-6
+and 8).
 
 This module is the *independent reference* the C++ core is tested against. It is written from
 the contract in docs/theory/paper-method.md and docs/definitions.md alone, with no code shared with

@@ -52,6 +52,8 @@ inline void translate_errors(std::exception_ptr p) {
                          ? py::object(py::none())
                          : py::object(py::int_(e.index()));
     raise_python("InvalidRouteError", e.what(), attrs);
+  } catch (const orthowatch::step_limit_error& e) {
+    raise_python("StepLimitError", e.what());
   } catch (const orthowatch::invalid_argument_error& e) {
     raise_python("InvalidArgumentError", e.what());
   } catch (const orthowatch::error& e) {

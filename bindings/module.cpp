@@ -72,6 +72,16 @@ py::tuple solve(const vertex_array& vertices, const std::string& visibility,
                         found.solver->function, found.proven_optimal());
 }
 
+std::size_t bends_lower_bound(const vertex_array& vertices,
+                              const std::optional<std::tuple<double, double>>& start) {
+  const double* xy = interleaved_xy(vertices, "vertices");
+  const auto n = static_cast<std::size_t>(vertices.shape(0));
+  std::optional<orthowatch::point> s;
+  if (start) s = orthowatch::point{std::get<0>(*start), std::get<1>(*start)};
+  py::gil_scoped_release no_gil;
+  return orthowatch::bends_lower_bound(xy, n, s);
+}
+
 void validate(const vertex_array& vertices, bool x_monotone) {
   const double* xy = interleaved_xy(vertices, "vertices");
   const auto n = static_cast<std::size_t>(vertices.shape(0));
@@ -155,6 +165,9 @@ PYBIND11_MODULE(_core, m) {
         py::arg("max_steps") = py::none(),
         "Solve for an (n, 2) float64 vertex array; returns (points, bends, length, frame, "
         "algorithm, seconds in the core, solver, proven optimal).");
+  m.def("bends_lower_bound", &bends_lower_bound, py::arg("vertices"),
+        py::arg("start") = py::none(),
+        "A lower bound on the bends of every covering route (from start), in both models.");
   m.def("validate", &validate, py::arg("vertices"), py::arg("x_monotone"),
         "Raise the error solve would raise for these vertices (x_monotone) or that any simple "
         "orthogonal polygon check raises.");

@@ -18,6 +18,7 @@ from ._api import (
     VISIBILITY_MODELS,
     Route,
     as_vertex_array,
+    bends_lower_bound,
     solve,
     solver_table,
 )
@@ -30,6 +31,7 @@ from ._errors import (
     NotMonotoneError,
     NotPathPolygonError,
     OrthowatchError,
+    StepLimitError,
 )
 from ._decompose import Decomposition, decompose
 from ._generate import generate
@@ -53,8 +55,10 @@ __all__ = [
     "NotPathPolygonError",
     "OrthowatchError",
     "Route",
+    "StepLimitError",
     "as_route_array",
     "as_vertex_array",
+    "bends_lower_bound",
     "decompose",
     "generate",
     "reference",

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Dict, List, Literal, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
@@ -49,6 +49,11 @@ class Route:
     proven_optimal : bool
         The route has the fewest bends, then the least length, of every route that covers P
         (from the same start, if one was given). False for best-effort routes.
+    bends_lower_bound : int
+        No route that covers P (same model, same start) has fewer bends: the route's own bends
+        when it is proven optimal, else a proven bound (:func:`bends_lower_bound`, computed on
+        first access). When it equals ``bends``, the bends are the fewest possible (the length
+        may not be least).
     """
 
     points: np.ndarray
@@ -59,6 +64,19 @@ class Route:
     orientation: str = "x"
     solver: str = ""
     proven_optimal: bool = False
+    _polygon: Optional[np.ndarray] = field(default=None, repr=False, compare=False)
+    _start: Optional[Tuple[float, float]] = field(default=None, repr=False, compare=False)
+    _lower: List[int] = field(default_factory=list, repr=False, compare=False)
+
+    @property
+    def bends_lower_bound(self) -> int:
+        if self.proven_optimal:
+            return self.bends
+        if not self._lower:
+            if self._polygon is None:
+                raise InvalidArgumentError("this Route was built without its polygon")
+            self._lower.append(int(_core.bends_lower_bound(self._polygon, self._start)))
+        return self._lower[0]
 
     @property
     def __geo_interface__(self) -> Dict[str, Any]:
@@ -72,7 +90,8 @@ class Route:
             f"Route(bends={self.bends}, length={self.length!r}, points={len(self.points)}, "
             f"visibility={self.visibility!r}, algorithm={self.algorithm!r}, "
             f"orientation={self.orientation!r}, solver={self.solver!r}, "
-            f"proven_optimal={self.proven_optimal!r})"
+            f"proven_optimal={self.proven_optimal!r}, "
+            f"bends_lower_bound={self.bends_lower_bound!r})"
         )
 
 
@@ -254,20 +273,23 @@ def solve(
     polygon : array_like or geometry
         An (n, 2) array-like of vertices, a shapely Polygon, anything with
         ``__geo_interface__``, or a GeoJSON-like mapping (Polygon, Feature, ``{"vertices": ...}``).
-        It must be x- or y-monotone or a path polygon (docs/definitions.md). A C-contiguous
-        float64 array reaches the C++ core without a copy.
+        Any simple orthogonal polygon (docs/definitions.md). A C-contiguous float64 array
+        reaches the C++ core without a copy.
     visibility : {"rect", "axis"}
         The visibility model (docs/definitions.md).
     algorithm : {"auto", "paper", "heuristic", "optimal"}
         ``"optimal"``: the fewest bends, then the least length, over every route, for x- or
-        y-monotone polygons (others raise NotMonotoneError). ``"paper"``: the seed paper's method,
-        corrected so that it covers. ``"heuristic"``: the paper's route simplified while an exact
-        coverage test allows (best effort, at most 2000 vertices). ``"auto"`` (default):
-        ``"optimal"`` when the polygon is monotone in a frame ``orientation`` allows, else
-        ``"paper"``. The choice depends on the polygon's shape only: a step-limit error of
-        ``"optimal"`` is raised, never replaced by the paper's route.
+        y-monotone polygons with the start on the boundary (others raise NotMonotoneError;
+        StepLimitError at the step limit). ``"paper"``: the seed paper's method, corrected so
+        that it covers (x- or y-monotone polygons and path polygons). ``"heuristic"``: best
+        effort for every simple orthogonal polygon: the paper's route simplified while an exact
+        coverage test allows (at most 2000 vertices) where the paper's method applies, else the
+        joined route (docs/theory/joined-route.md). ``"auto"`` (default): ``"optimal"`` when
+        it applies and finishes, else ``"heuristic"`` (the paper's route for path polygons of
+        more than 2000 vertices); it always returns a route for a valid polygon and start.
     start : (x, y), optional
-        The fixed variant: a point on the boundary of P where the route must begin.
+        The fixed variant: the point where the route must begin. ``"optimal"`` and ``"paper"``
+        take a point on the boundary of P; ``"heuristic"`` and ``"auto"`` any point of P.
     orientation : {"auto", "x", "y"}
         ``"x"`` solves the polygon as given, ``"y"`` with x and y swapped (the route swapped
         back), ``"auto"`` every frame that applies; ``Route.orientation`` says which won.
@@ -285,9 +307,11 @@ def solve(
         The polygon is not a simple orthogonal polygon (``.defect``, ``.vertex``); its kinds
         NotMonotoneError and NotPathPolygonError say which class it misses.
     InvalidStartError
-        ``start`` is not on the boundary of P.
+        ``start`` is outside P, or not on its boundary where the algorithm needs that.
+    StepLimitError
+        ``algorithm="optimal"`` reached its step limit (a kind of InvalidArgumentError).
     InvalidArgumentError
-        A bad option, or an exact programme reached its step limit.
+        A bad option.
 
     Examples
     --------
@@ -305,8 +329,42 @@ def solve(
     _check_option("orientation", orientation, ORIENTATIONS)
     steps = _checked_max_steps(max_steps, algorithm)
     vertices = as_vertex_array(polygon)
+    start_point = _start_tuple(start)
     points, bends, length, frame, used, _, solver, proven = _core.solve(
-        vertices, visibility, algorithm, _start_tuple(start), orientation, steps
+        vertices, visibility, algorithm, start_point, orientation, steps
     )
     points.setflags(write=False)
-    return Route(points, int(bends), float(length), visibility, used, frame, solver, bool(proven))
+    # A copy, so that the bound computed later is the bound of the polygon solved now.
+    polygon_copy = None if proven else np.array(vertices, dtype=np.float64, order="C")
+    return Route(
+        points, int(bends), float(length), visibility, used, frame, solver, bool(proven),
+        polygon_copy, start_point,
+    )
+
+
+def bends_lower_bound(polygon: PolygonLike, start: Optional[Sequence[float]] = None) -> int:
+    """A proven lower bound on the bends of every route that covers the polygon.
+
+    It holds in both visibility models. The proof is docs/theory/chord-packing-bound.md:
+    witness points no two of which one maximal chord of P sees, so that a covering route needs
+    a segment for each, and the steps the route must take between them through crossing chords.
+
+    Parameters
+    ----------
+    polygon : array_like or geometry
+        Any simple orthogonal polygon, in any form :func:`solve` takes.
+    start : (x, y), optional
+        Bound the routes that begin at this point of P (the fixed variant) instead of all.
+
+    Returns
+    -------
+    int
+
+    Examples
+    --------
+    >>> import orthowatch
+    >>> rooms = [(0, 0), (3, 0), (3, 1), (2, 1), (2, 3), (1, 3), (1, 2), (0, 2)]  # an L-ish
+    >>> orthowatch.bends_lower_bound(rooms) <= orthowatch.solve(rooms).bends
+    True
+    """
+    return int(_core.bends_lower_bound(as_vertex_array(polygon), _start_tuple(start)))

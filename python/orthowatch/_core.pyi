@@ -15,6 +15,9 @@ def solve(
     orientation: str = "auto",
     max_steps: Optional[int] = None,
 ) -> Tuple[npt.NDArray[np.float64], int, float, str, str, float, str, bool]: ...
+def bends_lower_bound(
+    vertices: npt.NDArray[np.float64], start: Optional[Tuple[float, float]] = None
+) -> int: ...
 def covers(
     vertices: npt.NDArray[np.float64], route: npt.NDArray[np.float64], visibility: str
 ) -> bool: ...

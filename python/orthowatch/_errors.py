@@ -57,6 +57,12 @@ class InvalidArgumentError(OrthowatchError, ValueError):
     """An option or argument that orthowatch cannot use (unknown model, wrong array shape...)."""
 
 
+class StepLimitError(InvalidArgumentError):
+    """``algorithm="optimal"`` stopped at its step limit (``max_steps``) before it finished.
+
+    ``algorithm="auto"`` never raises it: it returns its best covering route instead."""
+
+
 __all__ = [
     "OrthowatchError",
     "InvalidPolygonError",
@@ -65,4 +71,5 @@ __all__ = [
     "InvalidStartError",
     "InvalidRouteError",
     "InvalidArgumentError",
+    "StepLimitError",
 ]

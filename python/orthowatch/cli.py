@@ -11,7 +11,8 @@ LineString / Point / Feature; ``-`` reads stdin.
 
 ``solve --json`` prints one line: ``{"route": [[x, y], ...], "bends": int, "length": number,
 "visibility": str, "algorithm": str, "orientation": "x" | "y", "solver": str,
-"proven_optimal": bool}`` (``solver`` names the row of the solver table that ran).
+"proven_optimal": bool, "bends_lower_bound": int}`` (``solver`` names the row of the solver
+table that ran; no covering route has fewer bends than ``bends_lower_bound``).
 ``verify --json`` prints ``{"covers": bool, "uncovered_area": number, "uncovered": [GeoJSON
 Polygon geometries], "witness": [x, y] | null}``. ``verify`` exits with status 0 whether or not
 the route covers. ``solvers`` prints the solver table. Bad input prints one line on stderr and
@@ -101,6 +102,7 @@ def _route_json(route: Route) -> Dict[str, Any]:
         "orientation": route.orientation,
         "solver": route.solver,
         "proven_optimal": route.proven_optimal,
+        "bends_lower_bound": route.bends_lower_bound,
     }
 
 
@@ -109,7 +111,9 @@ def _route_summary(route: Route) -> str:
     return (
         f"route ({route.visibility} visibility, {route.algorithm} algorithm, "
         f"{route.orientation} frame): "
-        f"{route.bends} bends, length {_number(route.length)}\n  {pts}"
+        f"{route.bends} bends (at least {route.bends_lower_bound} needed"
+        f"{', proven optimal' if route.proven_optimal else ''}), length {_number(route.length)}"
+        f"\n  {pts}"
     )
 
 

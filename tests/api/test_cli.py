@@ -61,7 +61,8 @@ def parse_json_output(proc: subprocess.CompletedProcess) -> dict:
     obj = json.loads(lines[0])
     assert isinstance(obj, dict)
     assert set(obj) == {"route", "bends", "length", "visibility", "algorithm", "orientation",
-                        "solver", "proven_optimal"}
+                        "solver", "proven_optimal", "bends_lower_bound"}
+    assert 0 <= obj["bends_lower_bound"] <= obj["bends"]
     return obj
 
 
@@ -76,6 +77,7 @@ def assert_matches_solve(obj: dict, polygon, **kw) -> None:
     assert obj["visibility"] == r.visibility == kw.get("visibility", "rect")
     assert obj["algorithm"] == r.algorithm == kw.get("algorithm", "optimal")
     assert obj["solver"] == r.solver and obj["proven_optimal"] is r.proven_optimal
+    assert obj["bends_lower_bound"] == r.bends_lower_bound
 
 
 # ---------------------------------------------------------------------------------------------
@@ -201,7 +203,7 @@ def test_human_summary(tmp_path):
 
 
 def test_the_default_algorithm_is_auto(tmp_path):
-    """No --algorithm: "optimal" on a monotone polygon, the paper's method on a spiral (a path
+    """No --algorithm: "optimal" on a monotone polygon, the heuristic on a spiral (a path
     polygon monotone in neither direction); the output names the algorithm that ran."""
     u = write(tmp_path, "u.json", {"vertices": U})
     for args in ((), ("--algorithm", "auto")):
@@ -214,8 +216,9 @@ def test_the_default_algorithm_is_auto(tmp_path):
     spiral = orthowatch.generate(40, kind="spiral", seed=1).tolist()
     path = write(tmp_path, "spiral.json", {"vertices": spiral})
     obj = parse_json_output(run("solve", path, "--json"))
-    assert obj["algorithm"] == "paper"
-    assert obj["route"] == orthowatch.solve(spiral, algorithm="paper").points.tolist()
+    assert obj["algorithm"] == "heuristic"
+    assert obj["route"] == orthowatch.solve(spiral, algorithm="heuristic").points.tolist()
+    assert obj["bends"] <= orthowatch.solve(spiral, algorithm="paper").bends
     refused = run("solve", path, "--algorithm", "optimal")
     assert refused.returncode == 2 and "y-monotone" in refused.stderr
 
@@ -276,11 +279,6 @@ BAD_FILES = {
               ["spike", "vertex 3"]),
     "nan": ('{"vertices": [[0, 0], [NaN, 0], [1, 1], [0, 1]]}', ["non-finite", "vertex 1"]),
     "infinity": ('{"vertices": [[0, 0], [1e400, 0], [1e400, 1], [0, 1]]}', ["non-finite"]),
-    # Neither decomposition is a path, so no orientation applies (C_RIGHT is a path polygon, and
-    # E_RIGHT is y-monotone).
-    "not_monotone": (json.dumps({"vertices": NEITHER}), ["not a path polygon", "vertex 3"]),
-    "not_monotone_geojson": (json.dumps({"type": "Polygon", "coordinates": [closed(NEITHER)]}),
-                             ["not a path polygon", "horizontal decomposition"]),
     "hole": (json.dumps({"type": "Polygon", "coordinates": [closed([[0, 0], [9, 0], [9, 9], [0, 9]]),
                                                             closed([[2, 2], [3, 2], [3, 3], [2, 3]])]}),
              ["hole"]),
@@ -319,8 +317,27 @@ def test_not_utf8(tmp_path):
     "start", [("0.5", "0.5"), ("10", "10"), ("1.5", "2")], ids=["interior", "outside", "notch"]
 )
 def test_start_not_on_boundary(tmp_path, start):
+    """The paper's method takes boundary starts only; auto takes any point of P."""
     path = write(tmp_path, "u.json", {"vertices": U})
-    assert_bad_input(run("solve", path, "--start", *start, "--json"), "not on the boundary")
+    assert_bad_input(run("solve", path, "--start", *start, "--algorithm", "paper", "--json"),
+                     "not on the boundary")
+    if start == ("0.5", "0.5"):
+        obj = parse_json_output(run("solve", path, "--start", *start, "--json"))
+        assert obj["route"][0] == [0.5, 0.5] and obj["algorithm"] == "heuristic"
+    else:
+        assert_bad_input(run("solve", path, "--start", *start, "--json"), "not in the polygon")
+
+
+@pytest.mark.parametrize("algorithm", ["paper", "optimal"])
+def test_shape_errors_of_the_algorithms_that_need_a_class(tmp_path, algorithm):
+    """Neither decomposition of NEITHER is a path and it is monotone in neither direction: the
+    paper's method and the optimum refuse it, auto solves it (test_general_polygons.py)."""
+    path = write(tmp_path, "neither.json", {"vertices": NEITHER})
+    words = ["not a path polygon", "vertex 3"] if algorithm == "paper" else ["monotone"]
+    assert_bad_input(run("solve", path, "--algorithm", algorithm), *words)
+    geojson = write(tmp_path, "neither.geojson", {"type": "Polygon", "coordinates": [closed(NEITHER)]})
+    assert_bad_input(run("solve", geojson, "--algorithm", algorithm), *words)
+    assert parse_json_output(run("solve", path, "--json"))["algorithm"] == "heuristic"
 
 
 @pytest.mark.parametrize("start", [("nan", "0"), ("0", "inf")], ids=["nan", "inf"])

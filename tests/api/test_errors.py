@@ -98,6 +98,9 @@ def _contact_endpoints(verts):
 
 
 def _catch(verts, **kw):
+    """The error of the paper's method, which takes only path polygons and monotone ones (auto
+    and the heuristic take every simple polygon, so they raise only for the other defects)."""
+    kw.setdefault("algorithm", "paper")
     with pytest.raises(InvalidPolygonError) as info:
         orthowatch.solve(verts, **kw)
     return info.value
@@ -333,10 +336,23 @@ def test_vertex_index_is_in_the_callers_input(case, variant):
     ids=["interior", "in_notch", "far", "left_of_P", "notch_top", "above_corner"],
 )
 def test_start_not_on_boundary(start):
-    with pytest.raises(InvalidStartError) as info:
-        orthowatch.solve(U, start=start)
-    assert "boundary" in str(info.value)
-    assert isinstance(info.value, ValueError)
+    """The exact programmes and the paper's method take boundary starts; auto and the heuristic
+    take any point of P, so they raise only for a start outside P."""
+    for algorithm in ("optimal", "paper"):
+        with pytest.raises(InvalidStartError) as info:
+            orthowatch.solve(U, start=start, algorithm=algorithm)
+        assert "boundary" in str(info.value)
+        assert isinstance(info.value, ValueError)
+    for algorithm in ("auto", "heuristic"):
+        if start == (0.5, 0.5):  # inside P
+            route = orthowatch.solve(U, start=start, algorithm=algorithm)
+            assert route.points[0].tolist() == list(start)
+            assert covers(U, route.points.tolist(), "rect")
+            continue
+        with pytest.raises(InvalidStartError) as info:
+            orthowatch.solve(U, start=start, algorithm=algorithm)
+        assert f"start point ({_fmt(start[0])}, {_fmt(start[1])}) is not in the polygon" == str(
+            info.value)
 
 
 @pytest.mark.parametrize(
@@ -421,7 +437,7 @@ def test_large_comb_is_rejected_as_not_monotone(ragged, mirror):
     if mirror:
         comb = np.ascontiguousarray(comb * np.array([-1, 1]))
     with pytest.raises(NotMonotoneError) as info:  # a NotPathPolygonError: the spine has 25k arms
-        orthowatch.solve(comb, orientation="x")  # (it is y-monotone: "auto" would solve it)
+        orthowatch.solve(comb, orientation="x", algorithm="paper")  # (it is y-monotone)
     err = info.value
     assert err.defect == "not_path_polygon" and 0 <= err.vertex < len(comb)
     x, y = comb[err.vertex]

@@ -15,7 +15,7 @@ API
     in the fixed variant), ``length`` (``Fraction``) the minimum length among covering routes
     with that many bends, and ``route`` one such route: a list of ``(Fraction, Fraction)``
     points with no repeated consecutive point and no straight middle point, so
-    ``bends == max(len(route) - 2, 0)``.  ``start`` must be a point on the boundary of P.
+    ``bends == max(len(route) - 2, 0)``.  ``start`` must be a point of P.
     Raises ValueError for a bad polygon / visibility / start, and for ``max_bends`` too small.
 ``candidate_coordinates(polygon, start=None) -> (xs, ys)``
     The candidate coordinate values (sorted Fractions) used for route vertices.
@@ -648,7 +648,8 @@ def optimum(polygon, visibility: str = "rect", start=None, max_bends=None, *,
             midpoints: bool = True, accept=None):
     """(bends, length, route) of an optimal covering route: minimum bends, then minimum length.
 
-    ``start`` (fixed variant): a point on the boundary of P where the route must begin.
+    ``start`` (fixed variant): a point of P (on the boundary or inside) where the route must
+    begin; the candidate-set argument holds for any start, since its coordinates are added.
     ``max_bends``: give up (ValueError) if no covering route has at most this many bends; the
     default is a bound that is never reached.  ``midpoints=False`` searches the polygon's own
     coordinates (plus the start's) only; by the argument in the module docstring it gives the
@@ -669,10 +670,6 @@ def optimum(polygon, visibility: str = "rect", start=None, max_bends=None, *,
         U, V = inst.inP.shape
         if not (0 <= su < U and 0 <= sv < V) or not inst.inP[su, sv]:
             raise ValueError(f"start {s} is not in the polygon")
-        around = [inst.inP[a, c] if 0 <= a < U and 0 <= c < V else False
-                  for a in (su - 1, su + 1) for c in (sv - 1, sv + 1)]
-        if all(around):
-            raise ValueError(f"start {s} is not on the boundary of the polygon")
         sp = (su, sv)
     if max_bends is None:
         max_bends = 4 * len(inst.chords) + 8

@@ -3,12 +3,15 @@ route a row returns keeps the row's promise, checked by the independent oracles.
 
 - A row is reached: some case of the sweep below is answered by it (``Route.solver``).
 - The row's tags hold for the case it answered: the algorithm and the model, the start kind (no
-  start for "none"; a start on an end wall of the frame for "end wall"), the polygon class (an
-  x-monotone row ran in a frame where P is monotone, a path-polygon row where it is not).
+  start for "none"; a start on an end wall of the frame for "end wall"; the route begins at the
+  start for every kind that takes one, an interior start only for "any point"), the polygon
+  class (an x-monotone row ran in a frame where P is monotone, a path-polygon row where it is
+  not).
 - Every route covers P (the brute-force checker, which shares no code with the solver; the
   CGAL verifier runs too, in conftest.py).
 - A "proven optimal" row returns the brute-force optimum's bends and exactly its length; a
   "covering" row never has fewer bends than the optimum (it could not cover otherwise).
+- ``Route.bends_lower_bound`` never exceeds the brute-force optimum, nor the route's bends.
 
 Sized by ORTHOWATCH_SWEEP (tests/support/sweep.py): "sample" in CI, "full" by hand.
 """
@@ -23,13 +26,19 @@ import numpy as np
 import pytest
 
 import orthowatch
+import random
+
 from tests.oracles.brute_coverage import covers
 from tests.oracles.brute_optimal import optimum
+from tests.oracles.polyominoes import point_in_polygon
+from tests.support.floor_shapes import general_floor
 from tests.support.sweep import FULL
 
 ROWS = orthowatch.solver_table()
 POLYGONS = 240 if FULL else 48
+FLOORS = 120 if FULL else 24
 SPIRALS = (10, 12, 14, 16, 18, 20)
+BRUTE_MAX_VERTICES = 24
 
 
 def _row_id(row):
@@ -55,11 +64,31 @@ def _monotone(vertices, axis):
     return extrema == 2
 
 
+def _interior_point(vertices):
+    """A point inside P off the boundary: the centre of the first grid cell of P's coordinates
+    that lies in P (exact for integer vertices)."""
+    xs, ys = sorted(set(vertices[:, 0].tolist())), sorted(set(vertices[:, 1].tolist()))
+    ring = [tuple(p) for p in vertices.tolist()]
+    for x0, x1 in zip(xs, xs[1:]):
+        for y0, y1 in zip(ys, ys[1:]):
+            centre = ((x0 + x1) / 2, (y0 + y1) / 2)
+            if point_in_polygon(centre, ring):
+                return list(centre)
+    raise AssertionError("no grid cell inside P")
+
+
 def _starts(vertices):
-    """No start, every vertex and every edge midpoint."""
+    """No start, every vertex, every edge midpoint and one interior point."""
     n = len(vertices)
     mids = [((vertices[i] + vertices[(i + 1) % n]) / 2).tolist() for i in range(n)]
-    return [None] + [v.tolist() for v in vertices] + mids
+    return [None] + [v.tolist() for v in vertices] + mids + [_interior_point(vertices)]
+
+
+def _on_boundary(vertices, start):
+    n = len(vertices)
+    return any(min(a[k], b[k]) <= start[k] <= max(a[k], b[k]) and a[1 - k] == b[1 - k] ==
+               start[1 - k] for a, b in ((vertices[i], vertices[(i + 1) % n]) for i in range(n))
+               for k in (0, 1))
 
 
 def _polygons():
@@ -67,6 +96,9 @@ def _polygons():
         yield orthowatch.generate(slabs=1 + seed % 6, seed=seed)
     for n in SPIRALS:
         yield orthowatch.generate(n, seed=n, kind="spiral")
+    rng = random.Random(20)
+    for _ in range(FLOORS):  # T, plus, H, E, combs, rooms, corridor trees
+        yield np.array(general_floor(rng)[1], dtype=np.float64)
 
 
 @lru_cache(maxsize=None)
@@ -87,7 +119,10 @@ def _answered():
                         route = orthowatch.solve(vertices, visibility=visibility,
                                                  algorithm=algorithm, start=start)
                     except orthowatch.NotMonotoneError:
-                        continue  # "optimal" on a spiral: no row claims it
+                        continue  # "optimal" on a spiral, "paper" on a general floor
+                    except orthowatch.InvalidStartError:
+                        assert algorithm != "heuristic" and not _on_boundary(vertices, start)
+                        continue  # an interior start: only "any point" rows take it
                     by_row[(algorithm, route.solver)].append((vertices, start, route))
     return by_row
 
@@ -129,6 +164,10 @@ def test_row_tags_hold(row):
             assert start is None
         elif row["start"] in ("end box", "end wall", "anywhere"):
             assert start is not None and route.points[0].tolist() == list(start)
+            assert _on_boundary(vertices, start)
+        elif start is not None:  # "any" and "any point"
+            assert route.points[0].tolist() == list(start)
+            assert row["start"] == "any point" or _on_boundary(vertices, start)
         if row["start"] == "end wall":
             ends = (vertices[:, axis].min(), vertices[:, axis].max())
             assert start[axis] in ends, (vertices.tolist(), start, route.orientation)
@@ -144,8 +183,9 @@ def test_row_keeps_its_promise(row):
     for vertices, start, route in _cases(row):
         points = route.points.tolist()
         assert covers(vertices.tolist(), points, route.visibility), (vertices.tolist(), start)
-        if row["polygon"] == "path polygon" or len(vertices) > 14:
-            continue  # the brute-force optimum is for the small x-monotone polygons
+        assert 0 <= route.bends_lower_bound <= route.bends
+        if row["polygon"] == "path polygon" or len(vertices) > BRUTE_MAX_VERTICES:
+            continue  # the brute force is for the small polygons, spirals aside
         key = tuple(vertices.reshape(-1).tolist())
         bends, length = _optimum(key, route.visibility, None if start is None else tuple(start))
         if row["guarantee"] == "proven optimal":
@@ -153,3 +193,4 @@ def test_row_keeps_its_promise(row):
                 (vertices.tolist(), start, points)
         else:
             assert route.bends >= bends
+        assert route.bends_lower_bound <= bends, (vertices.tolist(), start)

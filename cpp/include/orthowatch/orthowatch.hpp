@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "bounds/chord_packing.hpp"
 #include "core/errors.hpp"
 #include "core/polygon.hpp"
 #include "core/route.hpp"
@@ -72,6 +73,19 @@ inline bool covers(const double* xy, std::size_t n, const point* route_points, s
   const ring r = ring::from_xy(xy, n);
   check_simple(r);
   return covers(r, std::vector<point>(route_points, route_points + k), model);
+}
+
+// A lower bound on the bends of every route covering the simple orthogonal polygon, in both
+// models (docs/theory/chord-packing-bound.md). It costs a few times a
+// solve of the paper's method, so solve leaves it to the caller; a route that is proven optimal
+// is its own bound.
+// With a start, the bound is for routes from it: a point of P (invalid_start_error otherwise).
+inline std::size_t bends_lower_bound(const double* xy, std::size_t n,
+                                     const std::optional<point>& start = {}) {
+  const ring r = ring::from_xy(xy, n);
+  check_simple(r);
+  if (start) check_in_polygon(r, *start);
+  return bounds::chord_packing_bound(r, start);
 }
 
 // The vertical decomposition of a simple orthogonal polygon, and its cells in dual-path order

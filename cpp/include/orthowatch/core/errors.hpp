@@ -115,4 +115,10 @@ class invalid_argument_error : public error {
   using error::error;
 };
 
+// An exact programme stopped at its step limit (solve_options::max_steps) before it finished.
+class step_limit_error : public invalid_argument_error {
+ public:
+  using invalid_argument_error::invalid_argument_error;
+};
+
 }  // namespace orthowatch

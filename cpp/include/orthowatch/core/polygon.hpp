@@ -362,4 +362,21 @@ inline void check_start(const ring& r, point p) {
                               " is not on the boundary of the polygon");
 }
 
+// Throws invalid_start_error unless p is a finite point of P (the closed region of the ring):
+// on the boundary, or inside by the even-odd rule on a ray to the right.
+inline void check_in_polygon(const ring& r, point p) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y))
+    throw invalid_start_error("start point has a non-finite coordinate");
+  if (on_boundary(r, p)) return;
+  bool inside = false;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const point a = r[i], b = r.at_cyclic(i + 1);
+    if (a.x == b.x && a.x > p.x && std::min(a.y, b.y) <= p.y && p.y < std::max(a.y, b.y))
+      inside = !inside;
+  }
+  if (!inside)
+    throw invalid_start_error("start point " + detail::format_point(p) +
+                              " is not in the polygon");
+}
+
 }  // namespace orthowatch

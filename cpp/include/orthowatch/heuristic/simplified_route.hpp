@@ -51,7 +51,7 @@ class route_simplifier {
     }
   }
 
-  route run(route current) {
+  route run(route current) const {
     for (bool changed = true; changed;) {
       changed = drop_ends(current) | cut_corners(current) | pull_ends(current) |
                 swap_ends(current);

@@ -15,6 +15,7 @@
 #include "../core/errors.hpp"
 #include "../core/polygon.hpp"
 #include "../core/route.hpp"
+#include "../core/simplicity.hpp"
 #include "../decompose/slabs.hpp"
 #include "../heuristic/simplified_route.hpp"
 #include "../options.hpp"
@@ -151,20 +152,44 @@ inline solution optimal_solution(const double* xy, std::size_t n, const solve_op
   return {std::move(in_y.found), orientation::y, optimal, in_y.row};
 }
 
-// The heuristic: the paper's route, simplified on the caller's own polygon.
-inline solution heuristic_solution(const double* xy, std::size_t n, const solve_options& options) {
-  solution found = paper_solution(xy, n, options);
-  found.found = heuristic::simplified_route(ring::from_xy(xy, n), std::move(found.found),
-                                            options.model, options.start.has_value());
-  found.method = algorithm::heuristic;
-  found.solver = &solver_row(algorithm::heuristic, options.model, start_kind::any);
-  return found;
+// The joined route (any simple polygon, any start in P), on the caller's own polygon.
+inline solution joined_solution(const double* xy, std::size_t n, const solve_options& options) {
+  const ring r = ring::from_xy(xy, n);
+  check_simple(r);
+  const frame_input in(r, options.start, options.model);
+  const solver_case& row = solver_row(algorithm::heuristic, options.model, start_kind::any_point);
+  return {*row.run(in, 0), orientation::x, algorithm::heuristic, &row};
+}
+
+// The heuristic: the paper's route simplified on the caller's own polygon where the paper's
+// method applies (a path polygon, or x- or y-monotone, with the start on the boundary), else
+// the joined route. With `simplify` false (auto, above heuristic::max_vertices) the paper's
+// route is returned as it is.
+inline solution heuristic_solution(const double* xy, std::size_t n, const solve_options& options,
+                                   bool simplify = true) {
+  std::optional<solution> paper;
+  try {
+    paper = paper_solution(xy, n, options);
+  } catch (const not_path_polygon_error&) {
+    return joined_solution(xy, n, options);
+  } catch (const invalid_start_error&) {
+    return joined_solution(xy, n, options);  // an interior start, or one outside P (it says so)
+  }
+  if (!simplify) return *paper;
+  paper->found = heuristic::simplified_route(ring::from_xy(xy, n), std::move(paper->found),
+                                             options.model, options.start.has_value());
+  paper->method = algorithm::heuristic;
+  paper->solver = &solver_row(algorithm::heuristic, options.model, start_kind::any);
+  return *paper;
 }
 
 }  // namespace detail
 
 // Solves for `n` vertices given as interleaved x, y doubles, reading the memory only.
-// automatic: optimal when P is monotone in a frame that `options.frame` allows, else paper.
+// automatic: optimal when P is monotone in a frame that `options.frame` allows and the start is
+// on the boundary; else, and when an exact programme stops at its step limit, the heuristic
+// (the paper's route for path polygons above heuristic::max_vertices vertices). It fails only on
+// input that is not a simple orthogonal polygon, or a start outside P.
 inline solution dispatch(const double* xy, std::size_t n, const solve_options& options) {
   switch (options.method) {
     case algorithm::paper: return detail::paper_solution(xy, n, options);
@@ -175,10 +200,13 @@ inline solution dispatch(const double* xy, std::size_t n, const solve_options& o
   try {
     return detail::optimal_solution(xy, n, options);
   } catch (const not_monotone_error&) {
-    // No theorem covers a polygon monotone in neither allowed frame: the paper's method, which
-    // also solves path polygons.
-    return detail::paper_solution(xy, n, options);
+    // No theorem covers a polygon monotone in neither allowed frame.
+  } catch (const step_limit_error&) {
+    // The exact programme stopped; the best covering route instead.
+  } catch (const invalid_start_error&) {
+    // A start inside P (the exact programmes take boundary starts), or outside (said below).
   }
+  return detail::heuristic_solution(xy, n, options, n <= heuristic::max_vertices);
 }
 
 }  // namespace orthowatch

@@ -13,11 +13,13 @@
 #include <optional>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "../core/polygon.hpp"
 #include "../core/route.hpp"
 #include "../core/visibility.hpp"
 #include "../decompose/slabs.hpp"
+#include "../heuristic/joined_route.hpp"
 #include "../heuristic/simplified_route.hpp"
 #include "../optimal/axis_start_anywhere.hpp"
 #include "../optimal/axis_start_on_end_wall.hpp"
@@ -34,13 +36,15 @@ namespace orthowatch {
 // The start a row takes. none: the float variant. end_box ("rect"): a start that sees all of P
 // on one side of it, U_L or U_R (Theorem 3). end_wall ("axis"): a start on the leftmost or the
 // rightmost wall (Theorem 4). anywhere: any point on the boundary of P. any: none or anywhere.
-enum class start_kind { none, end_box, end_wall, anywhere, any };
+// any_point: none, or any point of P, on the boundary or inside.
+enum class start_kind { none, end_box, end_wall, anywhere, any, any_point };
 
 // The visibility models a row takes.
 enum class models { rect, axis, both };
 
 // The polygons a row takes, in the frame it is solved in.
-enum class polygon_class { x_monotone, path_polygon, x_monotone_or_path_polygon };
+// simple: every simple orthogonal polygon.
+enum class polygon_class { x_monotone, path_polygon, x_monotone_or_path_polygon, simple };
 
 // proven_optimal: the fewest bends, then the least length, over every covering route (docs/
 // theory/). covering: a route that covers P, best effort, with no claim on its bends.
@@ -52,9 +56,10 @@ inline const char* start_kind_name(start_kind k) {
     case start_kind::end_box: return "end box";
     case start_kind::end_wall: return "end wall";
     case start_kind::anywhere: return "anywhere";
-    case start_kind::any: break;
+    case start_kind::any: return "any";
+    case start_kind::any_point: break;
   }
-  return "any";
+  return "any point";
 }
 
 inline const char* models_name(models m) {
@@ -69,9 +74,10 @@ inline const char* polygon_class_name(polygon_class c) {
   switch (c) {
     case polygon_class::x_monotone: return "x-monotone";
     case polygon_class::path_polygon: return "path polygon";
-    case polygon_class::x_monotone_or_path_polygon: break;
+    case polygon_class::x_monotone_or_path_polygon: return "x-monotone or path polygon";
+    case polygon_class::simple: break;
   }
-  return "x-monotone or path polygon";
+  return "simple";
 }
 
 inline const char* guarantee_name(guarantee g) {
@@ -160,10 +166,12 @@ inline std::optional<route> run_paper_path_polygon(const frame_input& in, std::s
 // The heuristic refines the paper's route on the caller's polygon (dispatch does that, after
 // the paper's frames are chosen), so its rows have no frame solver of their own.
 inline std::optional<route> run_refinement(const frame_input&, std::size_t) { return std::nullopt; }
+// Defined below the table: its pieces are solved by the table's own rows.
+inline std::optional<route> run_joined(const frame_input& in, std::size_t);
 
 }  // namespace detail
 
-inline constexpr std::size_t solver_count = 9;
+inline constexpr std::size_t solver_count = 10;
 
 // The table, in dispatch order: within one algorithm and model the first row that takes the
 // start and returns a route wins.
@@ -205,13 +213,18 @@ inline const std::array<solver_case, solver_count>& solver_table() {
        "O((n + k) log(n + k)) per move tried", 0, heuristic::max_vertices,
        "the paper's route, simplified while it covers", "docs/theory/heuristic.md",
        &detail::run_refinement},
+      {a::heuristic, v::both, k::any_point, c::simple, "heuristic::joined_route",
+       guarantee::covering,
+       "O(n log n) and the pieces' rows; then O((n + k) log(n + k)) per move tried, n <= 400",
+       0, 0, "path pieces of the dual tree, solved by the rows above and joined",
+       "docs/theory/joined-route.md", &detail::run_joined},
   }};
   return rows;
 }
 
 // Does a row of kind `kind` take this start (before its own test, for end_box and end_wall)?
 inline bool takes_start(start_kind kind, bool has_start) {
-  if (kind == start_kind::any) return true;
+  if (kind == start_kind::any || kind == start_kind::any_point) return true;
   return (kind == start_kind::none) != has_start;
 }
 
@@ -221,5 +234,46 @@ inline const solver_case& solver_row(algorithm method, visibility model, start_k
     if (row.method == method && takes_model(row.model, model) && row.start == kind) return row;
   throw std::logic_error("orthowatch: the solver table has no such row");
 }
+
+namespace detail {
+
+// A piece of the joined route, solved by the first float-variant row of "optimal" that solves
+// it, in the x frame or else the y frame, or else by the paper's rows; nothing when none does.
+inline std::optional<route> solve_piece_by_rows(const double* xy, std::size_t n,
+                                                visibility model) {
+  std::vector<double> swapped(xy, xy + 2 * n);
+  for (std::size_t i = 0; i < n; ++i) std::swap(swapped[2 * i], swapped[2 * i + 1]);
+  for (algorithm method : {algorithm::optimal, algorithm::paper}) {
+    for (bool y_frame : {false, true}) {
+      const ring r = ring::from_xy(y_frame ? swapped.data() : xy, n);
+      const frame_input in(r, std::nullopt, model);
+      for (const solver_case& row : solver_table()) {
+        if (row.method != method || !takes_model(row.model, model) ||
+            (row.start != start_kind::none && row.start != start_kind::any))
+          continue;
+        try {
+          std::optional<route> found = row.run(in, row.default_max_steps);
+          if (!found) continue;
+          if (y_frame)
+            for (point& p : found->points) std::swap(p.x, p.y);
+          return found;
+        } catch (const error&) {
+          // not of this row's class, or over its step limit: the next row
+        }
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+inline std::optional<route> run_joined(const frame_input& in, std::size_t) {
+  const visibility model = in.model();
+  const heuristic::piece_solver pieces = [model](const double* xy, std::size_t n) {
+    return solve_piece_by_rows(xy, n, model);
+  };
+  return heuristic::joined_route(in.polygon(), model, in.start(), pieces);
+}
+
+}  // namespace detail
 
 }  // namespace orthowatch

@@ -38,12 +38,11 @@ inline constexpr step_limited_programme rect_start_anywhere_limit{
     "or a start point in U_L or U_R (Theorem 3)"};
 
 [[noreturn]] inline void throw_step_limit(const step_limited_programme& p, std::size_t limit) {
-  throw invalid_argument_error(std::string("algorithm 'optimal' ") + p.what +
-                               " (" + p.doc + ", " + p.theorem +
-                               "); this polygon needs more than its limit of " +
-                               std::to_string(limit) + " steps (" + p.counted +
-                               "): raise it (max_steps), or use algorithm 'heuristic' or "
-                               "'paper', " + p.instead);
+  throw step_limit_error(std::string("algorithm 'optimal' ") + p.what + " (" + p.doc + ", " +
+                         p.theorem + "); this polygon needs more than its limit of " +
+                         std::to_string(limit) + " steps (" + p.counted +
+                         "): raise it (max_steps), or use algorithm 'heuristic' or 'paper', " +
+                         p.instead);
 }
 
 // The step budget of one solve: `left` steps remain of `limit`; then the programme's error.

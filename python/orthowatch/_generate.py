@@ -1,5 +1,5 @@
-"""Seeded random orthogonal polygons with integer coordinates: x-monotone ones, and path polygons
-that are not x-monotone (snakes, spirals, combs).
+"""Seeded random orthogonal polygons with integer coordinates: x-monotone ones, path polygons
+that are not x-monotone (snakes, spirals, combs), and office floor plans (orthowatch/_office.py).
 
 ``generate(n_vertices)`` builds benchmark polygons of an exact size (vectorised with numpy, fast
 up to 10^7 vertices); ``generate(slabs=...)`` builds small, varied test polygons. Both return a
@@ -15,13 +15,15 @@ chain left to right, then the upper chain right to left.
 from __future__ import annotations
 
 import operator
-from typing import List, Literal, Tuple
+from typing import List, Literal, Sequence, Tuple
 
 import numpy as np
 
+from ._office import Layout, office_plan
+
 __all__ = ["generate"]
 
-Kind = Literal["monotone", "snake", "spiral", "comb"]
+Kind = Literal["monotone", "snake", "spiral", "comb", "office"]
 
 # n_vertices mode: random-walk step range and extra corridor height. Small values keep the
 # corridors short-lived, so a polygon splits into many balanced groups.
@@ -40,7 +42,8 @@ def _as_count(value: object, name: str) -> int:
 
 
 def generate(n_vertices: int | None = None, *, slabs: int | None = None,
-             seed: int = 0, kind: Kind = "monotone") -> np.ndarray:
+             seed: int = 0, kind: Kind = "monotone", layout: Layout = "tree",
+             door_widths: Sequence[int] = (1, 2)) -> np.ndarray:
     """A seeded random orthogonal polygon as a C-contiguous (n, 2) int64 array (CCW).
 
     Parameters
@@ -62,7 +65,15 @@ def generate(n_vertices: int | None = None, *, slabs: int | None = None,
         frames, from 10 vertices neither x- nor y-monotone. ``"comb"``: a vertical spine with
         n_vertices / 4 - 1 horizontal teeth; y-monotone, and from 3 teeth (16 vertices) not a
         path polygon of its vertical decomposition, so it is solved with x and y swapped.
-        All kinds are vectorised up to 10^7 vertices.
+        ``"office"``: a floor plan of about n_vertices vertices (>= 8): corridors with rooms
+        off both sides behind doors (orthowatch/_office.py); from one room on, neither
+        monotone nor a path polygon. All kinds are vectorised up to 10^7 vertices.
+    layout : {"tree", "straight", "L", "U"}
+        ``kind="office"`` only: the corridors. "tree": a main corridor with branches up and
+        down; "straight": one corridor; "L" and "U": a corridor with one branch flush at the
+        right end, or one at each end.
+    door_widths : sequence of int
+        ``kind="office"`` only: each door's width is drawn from these (positive integers).
 
     Returns
     -------
@@ -83,8 +94,13 @@ def generate(n_vertices: int | None = None, *, slabs: int | None = None,
     >>> p.shape, p.dtype.name
     ((8, 2), 'int64')
     >>> orthowatch.solve(orthowatch.generate(12, kind="spiral")).algorithm
-    'paper'
+    'heuristic'
+    >>> plan = orthowatch.generate(400, kind="office", seed=2)
+    >>> orthowatch.solve(plan).solver
+    'heuristic::joined_route'
     """
+    if kind == "office":
+        return _office(n_vertices, slabs, seed, layout, door_widths)
     if kind in _PATH_KINDS:
         if n_vertices is None or slabs is not None:
             raise TypeError(f"generate(kind={kind!r}) needs n_vertices and no slabs")
@@ -97,7 +113,7 @@ def generate(n_vertices: int | None = None, *, slabs: int | None = None,
         return _PATH_KINDS[kind](n, rng)
     if kind != "monotone":
         raise ValueError(
-            f"unknown kind {kind!r} (expected 'monotone', 'snake', 'spiral' or 'comb')"
+            f"unknown kind {kind!r} (expected 'monotone', 'snake', 'spiral', 'comb' or 'office')"
         )
     if (n_vertices is None) == (slabs is None):
         raise TypeError("generate() needs exactly one of n_vertices or slabs")
@@ -112,6 +128,22 @@ def generate(n_vertices: int | None = None, *, slabs: int | None = None,
     if m < 1:
         raise ValueError(f"slabs must be >= 1, got {m}")
     return _test_polygon(m, rng)
+
+
+def _office(n_vertices: object, slabs: object, seed: object, layout: object,
+            door_widths: Sequence[int]) -> np.ndarray:
+    if n_vertices is None or slabs is not None:
+        raise TypeError("generate(kind='office') needs n_vertices and no slabs")
+    n = _as_count(n_vertices, "n_vertices")
+    if n < 8:
+        raise ValueError(f"n_vertices must be >= 8 for kind='office', got {n}")
+    if layout not in ("tree", "straight", "L", "U"):
+        raise ValueError(f"unknown layout {layout!r} (expected 'tree', 'straight', 'L' or 'U')")
+    widths = [_as_count(w, "door width") for w in door_widths]
+    if not widths or min(widths) < 1:
+        raise ValueError(f"door_widths must be positive integers, got {list(door_widths)!r}")
+    rng = np.random.default_rng(_as_count(seed, "seed"))
+    return office_plan(n, rng, layout, widths)  # type: ignore[arg-type]
 
 
 # --------------------------------------------------------------------------------------------

@@ -30,6 +30,11 @@ the same from a start in neither of Theorem 3's boxes (an edge midpoint whose he
 both end walls' ranges), under "rect" (Theorem 9) and "axis" (Theorem 8): exact searches with
 the default step limit, up to 10^5 vertices, the paper's route from the same start.
 
+``python -m orthowatch.bench --plans FILE_OR_DIR [--visibility V]`` runs ``algorithm="auto"`` over
+a collection of floor plans (the shared office plans, or a folder of GeoJSON / JSON files) and
+prints per plan its vertices, bends, lower bound, whether it is proven optimal, the times and
+whether ``verify`` accepts the route, then a summary (orthowatch/_plans_bench.py).
+
 ``python -m orthowatch.bench --verify`` prints instead, for n = 10^2 ... 10^5, the time of
 ``orthowatch.verify`` (exact, CGAL) on the paper's route under both models (target: <= 2 s at
 10^4 vertices, near-linear growth), with the route's size and time per vertex.
@@ -50,6 +55,7 @@ import numpy as np
 
 from ._api import Visibility
 from ._generate import Kind
+from ._plans_bench import plans_table
 
 DEFAULT_SIZES = [10**3, 10**4, 10**5, 10**6, 10**7]
 REFERENCE_LIMIT = 10**5
@@ -392,8 +398,12 @@ def main(argv: List[str] | None = None) -> int:
     parser.add_argument("--optimal", action="store_true",
                         help="the paper's route against algorithm='optimal' (rect)")
     parser.add_argument("--count", type=int, default=100, help="polygons per size (--optimal)")
+    parser.add_argument("--plans", metavar="FILE_OR_DIR",
+                        help="run auto over the floor plans in a file or a folder")
     parser.add_argument("--one", type=int, help=argparse.SUPPRESS)  # child process mode
     args = parser.parse_args(argv)
+    if args.plans:
+        return plans_table(args.plans, args.visibility)
     if args.optimal:
         optimal_table(args.sizes or OPTIMAL_SIZES, args.count)
         optimal_axis_table(args.sizes or OPTIMAL_SIZES, args.count)

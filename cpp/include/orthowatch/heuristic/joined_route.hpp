@@ -13,7 +13,9 @@
 //    route; in the fixed variant the route starts with a path from the start.
 // 4. Simplify the joined route greedily while the exact coverage test says it still covers
 //    (heuristic/simplified_route.hpp), on polygons of at most simplify_max_vertices vertices;
-//    on polygons of at most 64, do 1 to 4 from every cell as the root, and keep the best.
+//    on polygons of at most 64, do 1 to 4 from every cell as the root, and keep the best;
+//    in the fixed variant also try the best route after a first trip from the start to a wall
+//    and back (route_simplifier::start_excursions).
 // Coverage: a point that a piece route sees within the piece it also sees within P (the piece
 // lies in P), and the pieces fill P; the connectors only add points. Best effort: no claim on the
 // number of bends, which bounds/chord_packing.hpp bounds from below.
@@ -195,6 +197,12 @@ inline route joined_route(const ring& r, visibility model, const std::optional<p
   for (std::size_t root = 0; root < roots; ++root) {
     route other = simplifier.run(joiner.run(start, root));
     if (detail::better(other, best)) best = std::move(other);
+  }
+  if (start && roots > 0) {
+    for (route& excursion : simplifier.start_excursions(best)) {
+      route other = simplifier.run(std::move(excursion));
+      if (detail::better(other, best)) best = std::move(other);
+    }
   }
   return best;
 }

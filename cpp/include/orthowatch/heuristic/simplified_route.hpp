@@ -51,6 +51,32 @@ class route_simplifier {
     }
   }
 
+  // Routes from the start that may beat `current` after run(): to the far end of one of its
+  // four axis-parallel rays inside P (a polygon coordinate) and back, then on as `current`
+  // does (more bends, but more seen, so that run() may simplify them below `current`); and
+  // the start's whole chord along either axis, with a U-turn at one end, when it covers (a
+  // robot docked in a room often does best by first backing to the wall).
+  std::vector<route> start_excursions(const route& current) const {
+    std::vector<route> out;
+    const point s = current.points.front();
+    for (bool along_x : {true, false}) {
+      std::optional<point> ends[2];
+      for (bool up : {false, true}) {
+        ends[up] = ray_end(s, along_x, up);
+        if (!ends[up]) continue;
+        std::vector<point> q{s, *ends[up]};
+        q.insert(q.end(), current.points.begin(), current.points.end());
+        out.push_back(normalised_route(std::move(q)));
+      }
+      for (bool first : {false, true}) {
+        if (!ends[first] || !ends[!first]) continue;
+        route chord = normalised_route({s, *ends[first], *ends[!first]});
+        if (covering(chord)) out.push_back(std::move(chord));
+      }
+    }
+    return out;
+  }
+
   route run(route current) const {
     for (bool changed = true; changed;) {
       changed = drop_ends(current) | cut_corners(current) | pull_ends(current) |
@@ -60,6 +86,37 @@ class route_simplifier {
   }
 
  private:
+  // The farthest polygon coordinate from s along x (or y), upwards or downwards, with the
+  // segment from s to it inside P.
+  std::optional<point> ray_end(point s, bool along_x, bool up) const {
+    const std::vector<double>& values = along_x ? xs_ : ys_;
+    const double at = along_x ? s.x : s.y;
+    std::vector<double> side;  // candidate ends, nearest first
+    for (double v : values)
+      if (up ? v > at : v < at) side.push_back(v);
+    if (!up) std::reverse(side.begin(), side.end());
+    auto towards = [&](double v) { return along_x ? point{v, s.y} : point{s.x, v}; };
+    std::size_t lo = 0, hi = side.size();  // the largest k with [s, side[k - 1]] inside P
+    while (lo < hi) {
+      const std::size_t mid = (lo + hi + 1) / 2;
+      if (inside({s, towards(side[mid - 1])}))
+        lo = mid;
+      else
+        hi = mid - 1;
+    }
+    if (lo == 0) return std::nullopt;
+    return towards(side[lo - 1]);
+  }
+
+  bool inside(std::vector<point> points) const {
+    try {
+      seen_region(ring_, std::move(points), model_);
+      return true;
+    } catch (const invalid_route_error&) {
+      return false;
+    }
+  }
+
   bool covering(const route& candidate) const {
     try {
       return covers(ring_, candidate.points, model_);

@@ -468,34 +468,41 @@ TEST_CASE("a start off the boundary is refused, and so is a polygon monotone in 
   CHECK(orthowatch::parse_algorithm("optimal") == orthowatch::algorithm::optimal);
 }
 
-TEST_CASE("the default, automatic, is optimal on monotone polygons and paper on the others") {
+TEST_CASE("the default, automatic, is optimal on monotone polygons and heuristic on the others") {
   const auto z = test::flat({{0, 0}, {2, 0}, {2, 2}, {3, 2}, {3, 3}, {1, 3}, {1, 1}, {0, 1}});
   const orthowatch::solve_options defaults;
   CHECK(defaults.method == orthowatch::algorithm::automatic);
   const auto by_default = orthowatch::solve_detailed(z.data(), 8, defaults);
   CHECK(by_default.method == orthowatch::algorithm::optimal);
   CHECK(by_default.found.points == optimal(z).found.points);
-  // A spiral is monotone in neither direction, so no theorem applies: the paper's path method.
+  // A spiral is monotone in neither direction, so no theorem applies: the heuristic, which
+  // simplifies the paper's path method's route.
   const auto spiral = test::flat({{0, 0}, {5, 0}, {5, 5}, {1, 5}, {1, 2}, {3, 2}, {3, 3},
                                   {2, 3}, {2, 4}, {4, 4}, {4, 1}, {0, 1}});
   const auto path = orthowatch::solve_detailed(spiral.data(), 12, defaults);
-  CHECK(path.method == orthowatch::algorithm::paper);
-  CHECK(path.found.points == test::solve(spiral, visibility::rect, {},
-                                        orthowatch::orientation::automatic).points);
+  CHECK(path.method == orthowatch::algorithm::heuristic);
+  const auto paper = test::solve(spiral, visibility::rect, {}, orthowatch::orientation::automatic);
+  CHECK(path.found.bends() <= paper.bends());
   CHECK(covers(spiral, path.found));
-  // Pinned to the x frame, a y-monotone comb is not x-monotone: paper; "auto" finds the y frame.
+  // Pinned to the x frame, a y-monotone comb is not x-monotone: the heuristic; "auto" finds the
+  // y frame.
   const auto comb = test::flat({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 2}, {3, 2}, {3, 3}, {0, 3}});
   orthowatch::solve_options in_x;
   in_x.frame = orthowatch::orientation::x;
-  CHECK(orthowatch::solve_detailed(comb.data(), 8, in_x).method == orthowatch::algorithm::paper);
+  CHECK(orthowatch::solve_detailed(comb.data(), 8, in_x).method ==
+        orthowatch::algorithm::heuristic);
   const auto comb_auto = orthowatch::solve_detailed(comb.data(), 8, defaults);
   CHECK(comb_auto.method == orthowatch::algorithm::optimal);
   CHECK(comb_auto.frame == orthowatch::orientation::y);
-  // The choice depends on the shape only: a step-limit error is raised, not answered by paper.
+  // At the step limit "optimal" raises step_limit_error; auto returns the heuristic's route.
   orthowatch::solve_options limited;
   limited.model = visibility::axis;
   limited.max_steps = 1;
-  CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, limited), orthowatch::invalid_argument_error);
+  const auto fallback = orthowatch::solve_detailed(z.data(), 8, limited);
+  CHECK(fallback.method == orthowatch::algorithm::heuristic);
+  CHECK(axis_covers(z, fallback.found));
+  limited.method = orthowatch::algorithm::optimal;
+  CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, limited), orthowatch::step_limit_error);
   CHECK(orthowatch::parse_algorithm("auto") == orthowatch::algorithm::automatic);
   CHECK(std::string(orthowatch::algorithm_name(orthowatch::algorithm::automatic)) == "auto");
 }

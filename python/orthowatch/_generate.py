@@ -143,7 +143,7 @@ def _office(n_vertices: object, slabs: object, seed: object, layout: object,
     if not widths or min(widths) < 1:
         raise ValueError(f"door_widths must be positive integers, got {list(door_widths)!r}")
     rng = np.random.default_rng(_as_count(seed, "seed"))
-    return office_plan(n, rng, layout, widths)  # type: ignore[arg-type]
+    return office_plan(n, rng, layout, widths)
 
 
 # --------------------------------------------------------------------------------------------

@@ -70,7 +70,7 @@ def _wall(start: Tuple[int, int], heading: str, length: int, rng: np.random.Gene
     return np.concatenate([[start], np.stack([x, y], axis=1)]).astype(np.int64)
 
 
-def _branch_walls(x0: int, y0: int, up: bool, length: int) -> List[Tuple[Tuple[int, int], str, int]]:
+def _branch_walls(x0: int, y0: int, up: bool, length: int) -> List["Wall"]:
     """The three walls of a branch of this length leaving the main corridor at x0 (its left
     side for a branch down, its right side for one up), y0 the main wall's height."""
     w = _CORRIDOR
@@ -81,11 +81,15 @@ def _branch_walls(x0: int, y0: int, up: bool, length: int) -> List[Tuple[Tuple[i
             ((x0 + w, y0 - length), "+y", length)]
 
 
-def _main_walls(span: int, ups: List[Tuple[int, int]], downs: List[Tuple[int, int]]):
+Wall = Tuple[Tuple[int, int], str, int]  # start, heading, length
+
+
+def _main_walls(span: int, ups: List[Tuple[int, int]],
+                downs: List[Tuple[int, int]]) -> List[Wall]:
     """Walls counter-clockwise: the bottom side left to right with the branches down, the
     right end, the top side right to left with the branches up, the left end."""
     w = _CORRIDOR
-    walls: List[Tuple[Tuple[int, int], str, int]] = []
+    walls: List[Wall] = []
     x = 0
     for at, length in sorted(downs):
         walls.append(((x, 0), "+x", at - x))

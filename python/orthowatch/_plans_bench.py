@@ -21,7 +21,7 @@ from typing import Any, Dict, Iterator, List, Tuple
 
 import numpy as np
 
-from ._api import solve
+from ._api import as_vertex_array, solve
 from ._verify_api import verify
 
 HEADER = (f"{'plan':<24} {'n':>6} {'bends':>6} {'lower':>6} {'optimal':>7} {'solve ms':>9} "
@@ -76,8 +76,8 @@ def measure(polygon: Any, visibility: str) -> Dict[str, Any]:
     t1 = time.perf_counter()
     lower = route.bends_lower_bound
     t2 = time.perf_counter()
-    covers = verify(polygon, route.points, visibility=visibility).covers  # type: ignore[arg-type]
-    n = len(np.asarray(polygon)) if isinstance(polygon, np.ndarray) else -1
+    covers = verify(polygon, route.points, visibility=visibility).covers
+    n = len(as_vertex_array(polygon))
     return {"n": n, "bends": route.bends, "lower": lower, "optimal": route.proven_optimal,
             "solve_ms": 1000 * (t1 - t0), "bound_ms": 1000 * (t2 - t1), "verifies": covers}
 

@@ -162,11 +162,18 @@ def test_u_polygon_fixed_needs_bends():
     assert (b, length) == (1, 5)
 
 
+def test_interior_starts():
+    """A start inside P (issue 20): the route begins there. Under "rect" a point sees the whole
+    rectangle [0, 3] x [0, 1]; under "axis" the route must cross it from wall to wall, best
+    vertically: to one wall (1/2), a U-turn, to the other (1)."""
+    assert optimum(RECT, "rect", start=(1, 0.5))[:2] == (0, 0)
+    bends, length, route = optimum(RECT, "axis", start=(1, 0.5))
+    assert route[0] == (1, Fr(1, 2)) and (bends, length) == (1, Fr(3, 2))
+
+
 def test_errors():
     with pytest.raises(ValueError):
         optimum(RECT, "weak")
-    with pytest.raises(ValueError):
-        optimum(RECT, "rect", start=(1, 0.5))  # interior point
     with pytest.raises(ValueError):
         optimum(RECT, "rect", start=(4, 0))  # outside
     with pytest.raises(ValueError):

@@ -12,7 +12,8 @@
 //    each by an orthogonal path inside P (detail/connector.hpp) to the nearer end of the next
 //    route; in the fixed variant the route starts with a path from the start.
 // 4. Simplify the joined route greedily while the exact coverage test says it still covers
-//    (heuristic/simplified_route.hpp), on polygons of at most simplify_max_vertices vertices;
+//    (heuristic/simplified_route.hpp), on polygons of at most simplify_max_vertices vertices
+//    and for at most simplify_max_work vertices looked at by the coverage tests;
 //    on polygons of at most 64, do 1 to 4 from every cell as the root, and keep the best;
 //    in the fixed variant also try the best route after a first trip from the start to a wall
 //    and back (route_simplifier::start_excursions).
@@ -42,6 +43,9 @@ namespace heuristic {
 
 // Above this many vertices the joined route is returned without the simplification pass.
 inline constexpr std::size_t simplify_max_vertices = 400;
+// The simplification's work cap per run (route_simplifier): about half a second at 400
+// vertices, where the joined route's own cost is a few milliseconds.
+inline constexpr std::size_t simplify_max_work = 3000000;
 
 // Solves one piece, given as n interleaved x, y doubles: a route covering it in its own right,
 // or nothing when it cannot.
@@ -190,7 +194,7 @@ inline route joined_route(const ring& r, visibility model, const std::optional<p
   detail::route_joiner joiner(r, solve_piece);
   route joined = joiner.run(start);
   if (r.size() > simplify_max_vertices) return joined;
-  const detail::route_simplifier simplifier(r, model, start.has_value());
+  const detail::route_simplifier simplifier(r, model, start.has_value(), simplify_max_work);
   route best = simplifier.run(std::move(joined));
   // Small polygons: every cell as the root of the dual tree, the best route kept.
   const std::size_t roots = r.size() > 64 ? 0 : joiner.cells();

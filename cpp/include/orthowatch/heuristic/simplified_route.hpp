@@ -39,8 +39,11 @@ namespace detail {
 
 class route_simplifier {
  public:
-  route_simplifier(const ring& r, visibility model, bool fixed_start)
-      : ring_(r), model_(model), fixed_(fixed_start) {
+  // `max_work` (0: none) caps one run(): once the coverage tests have looked at that many
+  // polygon and route vertices in all, every further move is declined, so the run ends with
+  // the best route found so far (still covering).
+  route_simplifier(const ring& r, visibility model, bool fixed_start, std::size_t max_work = 0)
+      : ring_(r), model_(model), fixed_(fixed_start), max_work_(max_work) {
     for (std::size_t i = 0; i < r.size(); ++i) {
       xs_.push_back(r[i].x);
       ys_.push_back(r[i].y);
@@ -78,6 +81,7 @@ class route_simplifier {
   }
 
   route run(route current) const {
+    work_ = 0;
     for (bool changed = true; changed;) {
       changed = drop_ends(current) | cut_corners(current) | pull_ends(current) |
                 swap_ends(current);
@@ -118,6 +122,8 @@ class route_simplifier {
   }
 
   bool covering(const route& candidate) const {
+    if (max_work_ != 0 && work_ > max_work_) return false;
+    work_ += ring_.size() + candidate.points.size();
     try {
       return covers(ring_, candidate.points, model_);
     } catch (const invalid_route_error&) {
@@ -288,6 +294,8 @@ class route_simplifier {
   visibility model_;
   bool fixed_;
   std::vector<double> xs_, ys_;
+  std::size_t max_work_;
+  mutable std::size_t work_ = 0;
 };
 
 }  // namespace detail

@@ -286,7 +286,7 @@ def solve(
         coverage test allows (at most 2000 vertices) where the paper's method applies, else the
         joined route (docs/theory/joined-route.md). ``"auto"`` (default): ``"optimal"`` when
         it applies and finishes, else ``"heuristic"`` (the paper's route for path polygons of
-        more than 2000 vertices); it always returns a route for a valid polygon and start.
+        more than 400 vertices); it always returns a route for a valid polygon and start.
     start : (x, y), optional
         The fixed variant: the point where the route must begin. ``"optimal"`` and ``"paper"``
         take a point on the boundary of P; ``"heuristic"`` and ``"auto"`` any point of P.

@@ -153,7 +153,7 @@ def solvers_markdown() -> str:
         "- `algorithm=\"auto\"` is a policy, not a row: the optimal rows when P is monotone in",
         "  a frame that `orientation` allows and the start (if any) is on the boundary; else,",
         "  and when an optimal row stops at its step limit, the heuristic rows (the paper's",
-        "  route for path polygons of more than 2000 vertices). It fails only on bad input.",
+        "  route for path polygons of more than 400 vertices). It fails only on bad input.",
         "- Every route also carries `Route.bends_lower_bound`, a proven lower bound on the bends",
         "  of every covering route from the same start (docs/theory/chord-packing-bound.md).",
         "",

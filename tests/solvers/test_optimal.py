@@ -229,23 +229,27 @@ def test_the_default_runs_optimal_on_monotone_polygons_and_paper_on_path_polygon
         try:
             want = orthowatch.solve(P, visibility=visibility, algorithm="optimal")
         except orthowatch.NotMonotoneError:
-            want = orthowatch.solve(P, visibility=visibility, algorithm="paper")
+            want = orthowatch.solve(P, visibility=visibility, algorithm="heuristic")
         assert got.algorithm == want.algorithm
         assert got.points.tolist() == want.points.tolist()
         ran.add(got.algorithm)
-    assert ran == {"optimal", "paper"}
+    assert ran == {"optimal", "heuristic"}
     # A pinned frame counts: the comb is y-monotone, not x-monotone.
     comb = [(0, 0), (3, 0), (3, 1), (1, 1), (1, 2), (3, 2), (3, 3), (0, 3)]
-    assert orthowatch.solve(comb, visibility=visibility, orientation="x").algorithm == "paper"
+    assert orthowatch.solve(comb, visibility=visibility, orientation="x").algorithm == "heuristic"
     in_y = orthowatch.solve(comb, visibility=visibility)
     assert (in_y.algorithm, in_y.orientation) == ("optimal", "y")
 
 
-def test_the_default_raises_the_step_limit_error_rather_than_answering_with_paper():
+def test_the_default_answers_with_the_heuristic_at_the_step_limit():
+    """Issue 20: only algorithm="optimal" raises at the limit; auto returns its best covering
+    route, labelled with the algorithm that found it."""
     Z = [(0, 0), (2, 0), (2, 2), (3, 2), (3, 3), (1, 3), (1, 1), (0, 1)]
-    with pytest.raises(orthowatch.InvalidArgumentError, match="Theorem 7.*limit of 3 steps"):
-        orthowatch.solve(Z, visibility="axis", orientation="x", max_steps=3)
+    with pytest.raises(orthowatch.StepLimitError, match="Theorem 7.*limit of 3 steps"):
+        orthowatch.solve(Z, visibility="axis", orientation="x", max_steps=3, algorithm="optimal")
+    limited = orthowatch.solve(Z, visibility="axis", orientation="x", max_steps=3)
+    assert limited.algorithm == "heuristic" and not limited.proven_optimal
     route = orthowatch.solve(Z, visibility="axis", algorithm="auto", max_steps=10_000)
-    assert (route.algorithm, route.bends) == ("optimal", 0)
+    assert (route.algorithm, route.bends) == ("optimal", 0) and limited.bends >= route.bends
     with pytest.raises(orthowatch.InvalidArgumentError, match="unknown algorithm"):
         orthowatch.solve(Z, algorithm="best")

@@ -17,6 +17,7 @@
 #include "../core/route.hpp"
 #include "../core/simplicity.hpp"
 #include "../decompose/slabs.hpp"
+#include "../heuristic/joined_route.hpp"
 #include "../heuristic/simplified_route.hpp"
 #include "../options.hpp"
 #include "frame.hpp"
@@ -163,8 +164,8 @@ inline solution joined_solution(const double* xy, std::size_t n, const solve_opt
 
 // The heuristic: the paper's route simplified on the caller's own polygon where the paper's
 // method applies (a path polygon, or x- or y-monotone, with the start on the boundary), else
-// the joined route. With `simplify` false (auto, above heuristic::max_vertices) the paper's
-// route is returned as it is.
+// the joined route. With `simplify` false (auto, above heuristic::simplify_max_vertices, where
+// the simplification can take seconds) the paper's route is returned as it is.
 inline solution heuristic_solution(const double* xy, std::size_t n, const solve_options& options,
                                    bool simplify = true) {
   std::optional<solution> paper;
@@ -188,8 +189,8 @@ inline solution heuristic_solution(const double* xy, std::size_t n, const solve_
 // Solves for `n` vertices given as interleaved x, y doubles, reading the memory only.
 // automatic: optimal when P is monotone in a frame that `options.frame` allows and the start is
 // on the boundary; else, and when an exact programme stops at its step limit, the heuristic
-// (the paper's route for path polygons above heuristic::max_vertices vertices). It fails only on
-// input that is not a simple orthogonal polygon, or a start outside P.
+// (the paper's route for path polygons above heuristic::simplify_max_vertices vertices). It
+// fails only on input that is not a simple orthogonal polygon, or a start outside P.
 inline solution dispatch(const double* xy, std::size_t n, const solve_options& options) {
   switch (options.method) {
     case algorithm::paper: return detail::paper_solution(xy, n, options);
@@ -206,7 +207,7 @@ inline solution dispatch(const double* xy, std::size_t n, const solve_options& o
   } catch (const invalid_start_error&) {
     // A start inside P (the exact programmes take boundary starts), or outside (said below).
   }
-  return detail::heuristic_solution(xy, n, options, n <= heuristic::max_vertices);
+  return detail::heuristic_solution(xy, n, options, n <= heuristic::simplify_max_vertices);
 }
 
 }  // namespace orthowatch

@@ -335,7 +335,8 @@ def test_shape_errors_of_the_algorithms_that_need_a_class(tmp_path, algorithm):
     path = write(tmp_path, "neither.json", {"vertices": NEITHER})
     words = ["not a path polygon", "vertex 3"] if algorithm == "paper" else ["monotone"]
     assert_bad_input(run("solve", path, "--algorithm", algorithm), *words)
-    geojson = write(tmp_path, "neither.geojson", {"type": "Polygon", "coordinates": [closed(NEITHER)]})
+    geojson = write(tmp_path, "neither.geojson",
+                    {"type": "Polygon", "coordinates": [closed(NEITHER)]})
     assert_bad_input(run("solve", geojson, "--algorithm", algorithm), *words)
     assert parse_json_output(run("solve", path, "--json"))["algorithm"] == "heuristic"
 

@@ -1,8 +1,9 @@
 """The C++ house: folders are layers, and includes only go down them.
 
-core < options < decompose < coverage < bounds < paper < heuristic < optimal < solvers < orthowatch.hpp,
-with each folder's detail/ on its folder's layer; verify.hpp (GPL, its own include root) sits on
-top and is not in the MIT root. Every MIT header says so in its first line.
+core < options < decompose < coverage < bounds < paper < heuristic < optimal < solvers <
+orthowatch.hpp, with each folder's detail/ on its folder's layer; verify.hpp (GPL, its own
+include root) sits on top and is not in the MIT root. Every MIT header says so in its first
+line.
 """
 
 from __future__ import annotations

@@ -97,7 +97,8 @@ def test_office_plans_are_covered_with_a_bound():
 def test_a_school_floor_gets_a_route():
     """A school floor like the one of issue 20, which no solver took before: a U-shaped
     corridor with six rooms behind one-cell doors (three inside the U, three outside)."""
-    cells = {(i, 0) for i in range(9)} | {(0, j) for j in range(1, 7)} | {(8, j) for j in range(1, 7)}
+    cells = {(i, 0) for i in range(9)}
+    cells |= {(0, j) for j in range(1, 7)} | {(8, j) for j in range(1, 7)}
     for i in (2, 6):
         cells |= {(i, -1), (i - 1, -2), (i, -2), (i + 1, -2)}
     cells |= {(1, 4), (2, 3), (2, 4), (2, 5)} | {(7, 4), (6, 3), (6, 4), (6, 5)}

@@ -95,10 +95,10 @@ class candidate_chords {
   template <class F>
   void crossing(double low, double high, double t, bool open, F&& f) const {
     const auto first = std::lower_bound(levels_.begin(), levels_.end(), low);
-    for (auto level = first; level != levels_.end() && *level <= high; ++level)
-      if (std::optional<std::size_t> id = at_level(static_cast<std::size_t>(level - levels_.begin()),
-                                                   t, open))
-        f(*id);
+    for (auto level = first; level != levels_.end() && *level <= high; ++level) {
+      const auto i = static_cast<std::size_t>(level - levels_.begin());
+      if (std::optional<std::size_t> id = at_level(i, t, open)) f(*id);
+    }
   }
 
   // The chord at level x containing t (ends included), if any.

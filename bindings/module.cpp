@@ -145,6 +145,8 @@ py::list solver_table() {
     d["cost"] = row.cost;
     d["max_steps"] = row.default_max_steps == 0 ? py::object(py::none())
                                                 : py::object(py::int_(row.default_max_steps));
+    d["auto_max_steps"] = row.auto_max_steps == 0 ? d["max_steps"]
+                                                   : py::object(py::int_(row.auto_max_steps));
     d["max_vertices"] = row.max_vertices == 0 ? py::object(py::none())
                                               : py::object(py::int_(row.max_vertices));
     d["basis"] = row.basis;

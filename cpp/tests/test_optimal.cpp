@@ -275,7 +275,10 @@ TEST_CASE("a y-monotone polygon that is not x-monotone is solved in the y frame"
   CHECK(s.found.bends() == 0);
   CHECK(s.found.length() == 1.0);
   CHECK(covers(c, s.found));
-  CHECK_THROWS_AS(optimal(c, orthowatch::orientation::x), orthowatch::not_monotone_error);
+  // Pinned to the x frame no monotone programme applies: the search, with the same optimum.
+  const auto in_x = optimal(c, orthowatch::orientation::x);
+  CHECK(std::string(in_x.solver->function) == "optimal::simple_polygon_search");
+  CHECK(in_x.found.length() == 1.0);
 }
 
 TEST_CASE("Theorem 3: a start that sees all of P on one side of it") {
@@ -354,9 +357,13 @@ TEST_CASE("Theorem 8: \"axis\" from a start on neither end wall, and its state l
   CHECK(orthowatch::optimal::axis_start_anywhere(s, {1, 1.5}, 1000).points == u_turn.points);
   CHECK_THROWS_AS(orthowatch::optimal::axis_start_anywhere(s, {1, 1.5}, 5),
                   orthowatch::invalid_argument_error);
-  // A start inside P, off its boundary, is refused.
+  // A start inside P, off its boundary: Theorem 8 holds for every start in P.
   o.start = point{0.5, 0.5};
-  CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, o), orthowatch::invalid_start_error);
+  const auto inside = orthowatch::solve_detailed(z.data(), 8, o);
+  CHECK(std::string(inside.solver->function) == "optimal::axis_start_anywhere");
+  // The brute force's optimum (tests/oracles/brute_optimal.py): 2 bends, length 4.
+  CHECK(inside.found.points == std::vector<point>{{0.5, 0.5}, {1, 0.5}, {1, 0}, {1, 3}});
+  CHECK(axis_covers(z, inside.found));
 }
 
 TEST_CASE("Theorem 7: \"axis\" without a start, and its state limit") {
@@ -455,16 +462,33 @@ TEST_CASE("Theorem 9's reaches: the monotone stacks equal a scan") {
   }
 }
 
-TEST_CASE("a start off the boundary is refused, and so is a polygon monotone in neither axis") {
+TEST_CASE("Theorem 11: a polygon monotone in neither axis is searched; starts inside P") {
   const auto z = test::flat({{0, 0}, {2, 0}, {2, 2}, {3, 2}, {3, 3}, {1, 3}, {1, 1}, {0, 1}});
   orthowatch::solve_options o;
   o.method = orthowatch::algorithm::optimal;
-  o.start = point{0.5, 0.5};  // inside P, not on its boundary
+  o.start = point{0.5, 0.5};  // inside P, in U_L: Theorem 3 holds for every start in its box
+  const auto inside = orthowatch::solve_detailed(z.data(), 8, o);
+  CHECK(std::string(inside.solver->function) == "optimal::rect_start_in_end_box");
+  CHECK(inside.found.points.front() == point{0.5, 0.5});
+  CHECK(covers(z, inside.found));
+  // The brute force's optimum (tests/oracles/brute_optimal.py): right to x = 1, where the
+  // vertical chord meets both arms, then up to y = 2; one bend, length 2.
+  CHECK(inside.found.points == std::vector<point>{{0.5, 0.5}, {1, 0.5}, {1, 2}});
+  o.start = point{2.5, 0.5};  // outside P
   CHECK_THROWS_AS(orthowatch::solve(z.data(), 8, o), orthowatch::invalid_start_error);
-  // A spiral is neither x- nor y-monotone.
+  // A spiral is neither x- nor y-monotone; the search finds its optimum, and stops at a limit.
   const auto spiral = test::flat({{0, 0}, {5, 0}, {5, 5}, {1, 5}, {1, 2}, {3, 2}, {3, 3},
                                   {2, 3}, {2, 4}, {4, 4}, {4, 1}, {0, 1}});
-  CHECK_THROWS_AS(optimal(spiral), orthowatch::not_monotone_error);
+  const auto searched = optimal(spiral);
+  CHECK(std::string(searched.solver->function) == "optimal::simple_polygon_search");
+  CHECK(searched.proven_optimal());
+  CHECK(covers(spiral, searched.found));
+  CHECK(searched.found.bends() <=
+        test::solve(spiral, visibility::rect, {}, orthowatch::orientation::automatic).bends());
+  orthowatch::solve_options limited;
+  limited.method = orthowatch::algorithm::optimal;
+  limited.max_steps = 10;
+  CHECK_THROWS_AS(orthowatch::solve(spiral.data(), 12, limited), orthowatch::step_limit_error);
   CHECK(orthowatch::parse_algorithm("optimal") == orthowatch::algorithm::optimal);
 }
 
@@ -475,22 +499,23 @@ TEST_CASE("the default, automatic, is optimal on monotone polygons and heuristic
   const auto by_default = orthowatch::solve_detailed(z.data(), 8, defaults);
   CHECK(by_default.method == orthowatch::algorithm::optimal);
   CHECK(by_default.found.points == optimal(z).found.points);
-  // A spiral is monotone in neither direction, so no theorem applies: the heuristic, which
-  // simplifies the paper's path method's route.
+  // A spiral is monotone in neither direction: the heuristic's route (the paper's path
+  // method's, simplified), replaced by the search's optimum, which finishes in auto's steps.
   const auto spiral = test::flat({{0, 0}, {5, 0}, {5, 5}, {1, 5}, {1, 2}, {3, 2}, {3, 3},
                                   {2, 3}, {2, 4}, {4, 4}, {4, 1}, {0, 1}});
   const auto path = orthowatch::solve_detailed(spiral.data(), 12, defaults);
-  CHECK(path.method == orthowatch::algorithm::heuristic);
+  CHECK(path.method == orthowatch::algorithm::optimal);
+  CHECK(path.found.points == optimal(spiral).found.points);
   const auto paper = test::solve(spiral, visibility::rect, {}, orthowatch::orientation::automatic);
   CHECK(path.found.bends() <= paper.bends());
   CHECK(covers(spiral, path.found));
-  // Pinned to the x frame, a y-monotone comb is not x-monotone: the heuristic; "auto" finds the
-  // y frame.
+  // Pinned to the x frame, a y-monotone comb is not x-monotone: the search (which has no
+  // frame); "auto" finds the y frame's programme.
   const auto comb = test::flat({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 2}, {3, 2}, {3, 3}, {0, 3}});
   orthowatch::solve_options in_x;
   in_x.frame = orthowatch::orientation::x;
-  CHECK(orthowatch::solve_detailed(comb.data(), 8, in_x).method ==
-        orthowatch::algorithm::heuristic);
+  CHECK(std::string(orthowatch::solve_detailed(comb.data(), 8, in_x).solver->function) ==
+        "optimal::simple_polygon_search");
   const auto comb_auto = orthowatch::solve_detailed(comb.data(), 8, defaults);
   CHECK(comb_auto.method == orthowatch::algorithm::optimal);
   CHECK(comb_auto.frame == orthowatch::orientation::y);

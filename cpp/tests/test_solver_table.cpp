@@ -50,7 +50,10 @@ const std::vector<walk_case> cases = {
     {&u_shape, algorithm::heuristic, visibility::rect, std::nullopt},
     {&spiral, algorithm::heuristic, visibility::axis, std::nullopt},
     {&h_room, algorithm::heuristic, visibility::rect, std::nullopt},
-    {&h_room, algorithm::automatic, visibility::axis, point{1, 0.5}},  // an interior start
+    {&h_room, algorithm::heuristic, visibility::axis, point{1, 0.5}},  // an interior start
+    {&h_room, algorithm::optimal, visibility::rect, std::nullopt},
+    {&h_room, algorithm::automatic, visibility::axis, point{1, 0.5}},
+    {&u_shape, algorithm::optimal, visibility::axis, point{0.5, 2}},  // monotone, inside
 };
 
 }  // namespace
@@ -83,6 +86,7 @@ TEST_CASE("the table's rows are well formed and in dispatch order") {
   for (const orthowatch::solver_case& row : orthowatch::solver_table()) {
     CHECK(std::string(row.function).find("::") != std::string::npos);
     CHECK((row.default_max_steps == 0 || row.promise == orthowatch::guarantee::proven_optimal));
+    CHECK(row.auto_max_steps <= row.default_max_steps);
     CHECK(std::string(row.doc).rfind("docs/theory/", 0) == 0);
   }
   // Among the rows of one algorithm and model that take a start, the linear ones come before

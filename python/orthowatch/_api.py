@@ -239,8 +239,9 @@ def solver_table() -> List[Dict[str, Any]]:
 
     One dict per row, in dispatch order (within one algorithm and model the first row that takes
     the start wins), with the keys ``algorithm``, ``visibility``, ``start`` (``"none"``,
-    ``"end box"``, ``"end wall"``, ``"anywhere"`` or ``"any"``), ``polygon``, ``function``,
-    ``guarantee``, ``cost``, ``max_steps`` (the default step limit, or None), ``max_vertices``
+    ``"end box"``, ``"end wall"``, ``"anywhere"``, ``"any"`` or ``"any point"``), ``polygon``,
+    ``function``, ``guarantee``, ``cost``, ``max_steps`` (the default step limit, or None),
+    ``auto_max_steps`` (the step limit under ``algorithm="auto"``, or None), ``max_vertices``
     (the largest polygon it takes, or None), ``basis`` (the result it rests on) and ``doc``
     (where that is written down). ``Route.solver`` names the row that ran.
 
@@ -278,24 +279,28 @@ def solve(
     visibility : {"rect", "axis"}
         The visibility model (docs/definitions.md).
     algorithm : {"auto", "paper", "heuristic", "optimal"}
-        ``"optimal"``: the fewest bends, then the least length, over every route, for x- or
-        y-monotone polygons with the start on the boundary (others raise NotMonotoneError;
-        StepLimitError at the step limit). ``"paper"``: the seed paper's method, corrected so
-        that it covers (x- or y-monotone polygons and path polygons). ``"heuristic"``: best
-        effort for every simple orthogonal polygon: the paper's route simplified while an exact
-        coverage test allows (at most 2000 vertices) where the paper's method applies, else the
-        joined route (docs/theory/joined-route.md). ``"auto"`` (default): ``"optimal"`` when
-        it applies and finishes, else ``"heuristic"`` (the paper's route for path polygons of
-        more than 400 vertices); it always returns a route for a valid polygon and start.
+        ``"optimal"``: the fewest bends, then the least length, over every route: by exact
+        programmes for x- or y-monotone polygons from the boundary, else by a search over every
+        route (docs/theory/simple-polygon-search.md), exponential in the bends, so small
+        polygons only (StepLimitError at the step limit). ``"paper"``: the seed paper's
+        method, corrected so that it covers (x- or y-monotone polygons and path polygons).
+        ``"heuristic"``: best effort for every simple orthogonal polygon: the paper's route
+        simplified while an exact coverage test allows (at most 2000 vertices) where the
+        paper's method applies, else the joined route (docs/theory/joined-route.md). ``"auto"`` (default): the monotone
+        programmes where they apply and finish; else the heuristic's route, replaced by the
+        search's optimum when the search finishes within 2**17 steps (a few tens of
+        milliseconds); the paper's route for path polygons of more than 400 vertices. It
+        always returns a route for a valid polygon and start.
     start : (x, y), optional
-        The fixed variant: the point where the route must begin. ``"optimal"`` and ``"paper"``
-        take a point on the boundary of P; ``"heuristic"`` and ``"auto"`` any point of P.
+        The fixed variant: the point where the route must begin. ``"paper"`` takes a point on
+        the boundary of P; ``"optimal"``, ``"heuristic"`` and ``"auto"`` any point of P.
     orientation : {"auto", "x", "y"}
         ``"x"`` solves the polygon as given, ``"y"`` with x and y swapped (the route swapped
         back), ``"auto"`` every frame that applies; ``Route.orientation`` says which won.
     max_steps : int, optional
-        The step limit of the exact programmes (the step-limited rows of the solver table;
-        ``algorithm="optimal"`` or ``"auto"`` only). Time and memory grow about in proportion.
+        The step limit of the exact programmes and of the search (the step-limited rows of
+        the solver table; ``algorithm="optimal"`` or ``"auto"`` only; under ``"auto"`` it
+        replaces the search's 2**17 too). Time and memory grow about in proportion.
 
     Returns
     -------
@@ -305,11 +310,13 @@ def solve(
     ------
     InvalidPolygonError
         The polygon is not a simple orthogonal polygon (``.defect``, ``.vertex``); its kinds
-        NotMonotoneError and NotPathPolygonError say which class it misses.
+        NotMonotoneError and NotPathPolygonError say which class ``"paper"`` misses.
     InvalidStartError
         ``start`` is outside P, or not on its boundary where the algorithm needs that.
     StepLimitError
-        ``algorithm="optimal"`` reached its step limit (a kind of InvalidArgumentError).
+        ``algorithm="optimal"`` reached its step limit (a kind of InvalidArgumentError): on
+        polygons monotone in neither direction and from interior starts, every polygon but
+        small ones.
     InvalidArgumentError
         A bad option.
 

@@ -24,13 +24,19 @@ _COLUMNS = ("algorithm", "visibility", "start", "polygon", "function", "guarante
             "limit", "basis")
 
 
+def _power_of_two(steps: int) -> str:
+    exponent = steps.bit_length() - 1
+    return f"2^{exponent}" if 1 << exponent == steps else str(steps)
+
+
 def _limit(row: Dict[str, Any]) -> str:
     """Where the row stops: a step limit (the caller's ``max_steps``), a polygon size, or none."""
     max_steps: Optional[int] = row["max_steps"]
     if max_steps is not None:
-        exponent = max_steps.bit_length() - 1
-        steps = f"2^{exponent}" if 1 << exponent == max_steps else str(max_steps)
-        return f"{steps} steps (max_steps)"
+        limit = f"{_power_of_two(max_steps)} steps (max_steps)"
+        if row["auto_max_steps"] != max_steps:
+            limit += f"; {_power_of_two(row['auto_max_steps'])} under auto"
+        return limit
     if row["max_vertices"] is not None:
         return f"{row['max_vertices']} vertices"
     return "none"
@@ -143,17 +149,20 @@ def solvers_markdown() -> str:
         "",
         "- **start**: *none* is the float variant; *end box* (\"rect\") a start that sees all",
         "  of P on one side of it (U_L or U_R); *end wall* (\"axis\") a start on the leftmost",
-        "  or the rightmost wall; *anywhere* any point on the boundary of P; *any* none or",
-        "  anywhere; *any point* none, or any point of P, on the boundary or inside.",
+        "  or the rightmost wall; *anywhere* any point of P, on the boundary or inside; *any*",
+        "  none, or any point on the boundary of P; *any point* none, or any point of P.",
         "- **polygon** is the class in the frame the row runs in: `orientation=\"auto\"` also",
         "  solves P with x and y swapped, so an x-monotone row solves y-monotone polygons too;",
         "  *simple* is every simple orthogonal polygon.",
         "- **limit**: a step-limited row stops with `StepLimitError` (an",
-        "  `InvalidArgumentError`) after that many steps; `max_steps` sets it.",
-        "- `algorithm=\"auto\"` is a policy, not a row: the optimal rows when P is monotone in",
-        "  a frame that `orientation` allows and the start (if any) is on the boundary; else,",
-        "  and when an optimal row stops at its step limit, the heuristic rows (the paper's",
-        "  route for path polygons of more than 400 vertices). It fails only on bad input.",
+        "  `InvalidArgumentError`) after that many steps; `max_steps` sets it. A row may give",
+        "  `algorithm=\"auto\"` fewer steps (\"under auto\").",
+        "- `algorithm=\"auto\"` is a policy, not a row: the optimal rows for polygons monotone",
+        "  in a frame that `orientation` allows; else the heuristic's route, replaced by the",
+        "  search's optimum (`optimal::simple_polygon_search`) when the search finishes in",
+        "  auto's steps; when a monotone row stops at its step limit, the heuristic rows (the",
+        "  paper's route for path polygons of more than 400 vertices). It fails only on bad",
+        "  input.",
         "- Every route also carries `Route.bends_lower_bound`, a proven lower bound on the bends",
         "  of every covering route from the same start (docs/theory/chord-packing-bound.md).",
         "",

@@ -93,7 +93,9 @@ def generate(n_vertices: int | None = None, *, slabs: int | None = None,
     >>> p = orthowatch.generate(8, seed=1)
     >>> p.shape, p.dtype.name
     ((8, 2), 'int64')
-    >>> orthowatch.solve(orthowatch.generate(12, kind="spiral")).algorithm
+    >>> orthowatch.solve(orthowatch.generate(12, kind="spiral")).solver  # small: searched
+    'optimal::simple_polygon_search'
+    >>> orthowatch.solve(orthowatch.generate(40, kind="spiral")).algorithm  # too large for that
     'heuristic'
     >>> plan = orthowatch.generate(400, kind="office", seed=2)
     >>> orthowatch.solve(plan).solver

@@ -219,8 +219,8 @@ def test_the_default_algorithm_is_auto(tmp_path):
     assert obj["algorithm"] == "heuristic"
     assert obj["route"] == orthowatch.solve(spiral, algorithm="heuristic").points.tolist()
     assert obj["bends"] <= orthowatch.solve(spiral, algorithm="paper").bends
-    refused = run("solve", path, "--algorithm", "optimal")
-    assert refused.returncode == 2 and "y-monotone" in refused.stderr
+    refused = run("solve", path, "--algorithm", "optimal")  # 40 vertices: over the search's limit
+    assert_bad_input(refused, "monotone in neither direction", "Theorem 11", "max_steps")
 
 
 def test_version():
@@ -317,28 +317,34 @@ def test_not_utf8(tmp_path):
     "start", [("0.5", "0.5"), ("10", "10"), ("1.5", "2")], ids=["interior", "outside", "notch"]
 )
 def test_start_not_on_boundary(tmp_path, start):
-    """The paper's method takes boundary starts only; auto takes any point of P."""
+    """The paper's method takes boundary starts only; auto (here a monotone programme) takes any
+    point of P."""
     path = write(tmp_path, "u.json", {"vertices": U})
+    inside = start == ("0.5", "0.5")
     assert_bad_input(run("solve", path, "--start", *start, "--algorithm", "paper", "--json"),
-                     "not on the boundary")
-    if start == ("0.5", "0.5"):
+                     "not on the boundary" if inside else "not in the polygon")
+    if inside:
         obj = parse_json_output(run("solve", path, "--start", *start, "--json"))
-        assert obj["route"][0] == [0.5, 0.5] and obj["algorithm"] == "heuristic"
+        assert obj["route"][0] == [0.5, 0.5] and obj["algorithm"] == "optimal"
     else:
         assert_bad_input(run("solve", path, "--start", *start, "--json"), "not in the polygon")
 
 
-@pytest.mark.parametrize("algorithm", ["paper", "optimal"])
-def test_shape_errors_of_the_algorithms_that_need_a_class(tmp_path, algorithm):
+def test_shape_errors_of_the_algorithm_that_needs_a_class(tmp_path):
     """Neither decomposition of NEITHER is a path and it is monotone in neither direction: the
-    paper's method and the optimum refuse it, auto solves it (test_general_polygons.py)."""
+    paper's method refuses it; "optimal" and auto solve it by the search over every route, and
+    "optimal" stops at a step limit it is given (test_general_polygons.py)."""
     path = write(tmp_path, "neither.json", {"vertices": NEITHER})
-    words = ["not a path polygon", "vertex 3"] if algorithm == "paper" else ["monotone"]
-    assert_bad_input(run("solve", path, "--algorithm", algorithm), *words)
+    assert_bad_input(run("solve", path, "--algorithm", "paper"), "not a path polygon", "vertex 3")
     geojson = write(tmp_path, "neither.geojson",
                     {"type": "Polygon", "coordinates": [closed(NEITHER)]})
-    assert_bad_input(run("solve", geojson, "--algorithm", algorithm), *words)
-    assert parse_json_output(run("solve", path, "--json"))["algorithm"] == "heuristic"
+    assert_bad_input(run("solve", geojson, "--algorithm", "paper"), "not a path polygon")
+    for args in ((), ("--algorithm", "optimal")):
+        obj = parse_json_output(run("solve", path, "--json", *args))
+        assert obj["algorithm"] == "optimal" and obj["proven_optimal"]
+        assert obj["solver"] == "optimal::simple_polygon_search"
+    assert_bad_input(run("solve", path, "--algorithm", "optimal", "--max-steps", "1"),
+                     "Theorem 11", "max_steps")
 
 
 @pytest.mark.parametrize("start", [("nan", "0"), ("0", "inf")], ids=["nan", "inf"])

@@ -336,23 +336,26 @@ def test_vertex_index_is_in_the_callers_input(case, variant):
     ids=["interior", "in_notch", "far", "left_of_P", "notch_top", "above_corner"],
 )
 def test_start_not_on_boundary(start):
-    """The exact programmes and the paper's method take boundary starts; auto and the heuristic
-    take any point of P, so they raise only for a start outside P."""
-    for algorithm in ("optimal", "paper"):
-        with pytest.raises(InvalidStartError) as info:
-            orthowatch.solve(U, start=start, algorithm=algorithm)
-        assert "boundary" in str(info.value)
-        assert isinstance(info.value, ValueError)
-    for algorithm in ("auto", "heuristic"):
-        if start == (0.5, 0.5):  # inside P
+    """The paper's method takes boundary starts; the exact programmes, auto and the heuristic
+    take any point of P, so they raise only for a start outside P. Every message names the
+    point."""
+    point = f"({_fmt(start[0])}, {_fmt(start[1])})"
+    inside = start == (0.5, 0.5)
+    with pytest.raises(InvalidStartError) as info:
+        orthowatch.solve(U, start=start, algorithm="paper")
+    expected = " is not on the boundary of the polygon (it is inside)" if inside else \
+        " is not in the polygon"
+    assert str(info.value) == f"start point {point}{expected}"
+    assert isinstance(info.value, ValueError)
+    for algorithm in ("optimal", "auto", "heuristic"):
+        if inside:
             route = orthowatch.solve(U, start=start, algorithm=algorithm)
             assert route.points[0].tolist() == list(start)
             assert covers(U, route.points.tolist(), "rect")
             continue
         with pytest.raises(InvalidStartError) as info:
             orthowatch.solve(U, start=start, algorithm=algorithm)
-        assert f"start point ({_fmt(start[0])}, {_fmt(start[1])}) is not in the polygon" == str(
-            info.value)
+        assert f"start point {point} is not in the polygon" == str(info.value)
 
 
 @pytest.mark.parametrize(

@@ -191,8 +191,13 @@ def test_neither_frame_and_bad_orientation():
 def test_errors_name_the_callers_coordinates_in_every_frame(algorithm, orientation):
     """The y frame solves the swapped polygon, but a bad start or a self-intersection is reported
     in the caller's coordinates, as the x frame reports it."""
-    with pytest.raises(orthowatch.InvalidStartError, match=r"\(1\.5, 0\.5\) is not on the boundary"):
-        orthowatch.solve(Z_POLY, algorithm=algorithm, start=(1.5, 0.5), orientation=orientation)
+    with pytest.raises(orthowatch.InvalidStartError, match=r"\(2\.5, 0\.5\) is not in the"):
+        orthowatch.solve(Z_POLY, algorithm=algorithm, start=(2.5, 0.5), orientation=orientation)
+    if algorithm == "paper":  # the programmes take a start inside P
+        with pytest.raises(orthowatch.InvalidStartError,
+                           match=r"\(1\.5, 0\.5\) is not on the boundary"):
+            orthowatch.solve(Z_POLY, algorithm=algorithm, start=(1.5, 0.5),
+                             orientation=orientation)
     crossed = [(0, 0), (2, 0), (2, 2), (0, 2), (0, 1), (3, 1), (3, 0.5), (0, 0.5)]
     with pytest.raises(orthowatch.InvalidPolygonError, match=r"meets edge 1-2 at \(2, 0\.5\)"):
         orthowatch.solve(crossed, algorithm=algorithm, orientation=orientation)

@@ -1,15 +1,19 @@
-"""Every simple orthogonal polygon gets a covering route (issue 20), with a proven lower bound.
+"""Every simple orthogonal polygon gets a covering route (issue 20), with a proven lower bound,
+and "optimal" gets the exact optimum where its search finishes.
 
-- Small general floors (T, plus, H, E, combs, rooms on both sides of a corridor, corridor
-  trees; tests/support/floor_shapes.py), in both models, without a start, from boundary starts
-  and from an interior start: auto's route covers (the brute-force checker here, CGAL in
-  conftest.py), never has fewer bends than the brute-force optimum nor more than 2 above it,
-  reaches it in at least 90% of the cases, and its lower bound never exceeds the optimum.
+- "optimal" on small polygons monotone in neither direction (T, plus, H, E and comb shapes,
+  rooms on both sides of a corridor, corridor trees; tests/support/floor_shapes.py), half of
+  them with non-integer coordinates, in both models, without a start and from a boundary or an
+  interior start: the brute-force optimum's bends and exactly its length, a covering route (the
+  brute-force checker here, CGAL in conftest.py), labelled proven optimal.
+- auto on small general floors: where it says proven optimal, the brute-force optimum; the
+  heuristic never has fewer bends than the optimum nor more than 2 above it, reaches it in at
+  least 90% of the cases, and the lower bound never exceeds the optimum.
 - A sample of the shared office plans (tests/data/README.md): auto covers them under both
   models, and the bound stays below the route's bends.
 - auto never fails on shape or on a step limit; "optimal" raises StepLimitError at its limit.
 
-The brute-force sweep is slow: ORTHOWATCH_SWEEP=full runs 1,000 floors per model (README).
+The brute-force sweeps are slow: ORTHOWATCH_SWEEP=full runs 1,000 polygons per model (README).
 """
 
 from __future__ import annotations
@@ -25,12 +29,13 @@ import pytest
 
 import orthowatch
 from tests.oracles.brute_coverage import covers
-from tests.oracles.brute_optimal import optimum
+from tests.oracles.brute_optimal import optimum, route_length
 from tests.oracles.polyominoes import trace, valid_polyomino
-from tests.support.floor_shapes import KINDS, corners, floor
+from tests.support.floor_shapes import KINDS, corners, floor, monotone, stretched
 from tests.support.sweep import FULL
 
 FLOORS_PER_MODEL = 1000 if FULL else 70
+GENERAL_POLYGONS = 1000 if FULL else 60
 SAMPLE = Path(__file__).resolve().parent.parent / "data" / "office-plans-sample.json.gz"
 
 
@@ -51,30 +56,92 @@ def _floors():
 
 
 def _cell_centre(ring):
-    """The centre of the unit cell at the ring's first vertex (traced polyominoes are
-    counter-clockwise from their lowest leftmost corner, so that cell is inside)."""
+    """The centre of the grid cell at the ring's lowest leftmost vertex (traced polyominoes are
+    counter-clockwise from their lowest leftmost corner, and stretching keeps that, so the cell
+    is inside): its next x and y values are the nearest ones above."""
     x, y = min(ring)
-    return (x + 0.5, y + 0.5)
+    x1 = min(p[0] for p in ring if p[0] > x)
+    y1 = min(p[1] for p in ring if p[1] > y)
+    return ((x + x1) / 2, (y + y1) / 2)
+
+
+def _general_polygons():
+    """(kind, ring, start) cases: polygons monotone in neither direction, every second one
+    stretched to non-integer coordinates; each without a start, and from an edge midpoint or
+    from the centre of a grid cell inside it, alternately."""
+    rng = random.Random(2027)
+    kinds = sorted(KINDS)
+    made = 0
+    for i in range(100 * GENERAL_POLYGONS):
+        if made == GENERAL_POLYGONS:
+            return
+        kind = kinds[i % len(kinds)]
+        ring = floor(kind, rng)
+        if monotone(ring, 0) or monotone(ring, 1):
+            continue
+        if made % 2:
+            ring = stretched(ring, rng)
+        yield kind, ring, None
+        if made % 4 < 2:
+            a, b = ring[made % len(ring)], ring[(made + 1) % len(ring)]
+            yield kind, ring, ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2)
+        else:
+            yield kind, ring, _cell_centre(ring)
+        made += 1
+    raise AssertionError("too few polygons monotone in neither direction")
+
+
+def _assert_route_from(route, ring, start, visibility):
+    points = [tuple(p) for p in route.points.tolist()]
+    assert covers(ring, points, visibility), (ring, start)
+    if start is not None:
+        assert points[0] == tuple(start)
+    return points
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("visibility", orthowatch.VISIBILITY_MODELS)
-def test_auto_is_near_the_optimum_on_small_general_floors(visibility):
-    over = Counter()
-    general = 0
+def test_optimal_equals_the_brute_force_on_small_general_polygons(visibility):
+    cases = Counter()
+    for kind, ring, start in _general_polygons():
+        route = orthowatch.solve(ring, visibility=visibility, algorithm="optimal", start=start)
+        points = _assert_route_from(route, ring, start, visibility)
+        bends, length, _ = optimum(ring, visibility, start=start)
+        assert (route.bends, route_length(points)) == (bends, length), (kind, ring, start)
+        assert route.proven_optimal and route.algorithm == "optimal"
+        assert route.solver == "optimal::simple_polygon_search"
+        assert route.bends_lower_bound <= bends
+        cases["fixed" if start else "float"] += 1
+        cases["stretched"] += any(x != int(x) for p in ring for x in p)
+    assert cases["float"] == GENERAL_POLYGONS and cases["fixed"] == GENERAL_POLYGONS
+    assert cases["stretched"] == GENERAL_POLYGONS  # every second polygon, twice
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("visibility", orthowatch.VISIBILITY_MODELS)
+def test_auto_and_the_heuristic_on_small_general_floors(visibility):
+    over, proven, joined = Counter(), 0, 0
     for kind, ring, start in _floors():
+        bends, length, _ = optimum(ring, visibility, start=start)
         route = orthowatch.solve(ring, visibility=visibility, start=start)
-        points = [tuple(p) for p in route.points.tolist()]
-        assert covers(ring, points, visibility), (kind, ring, start)
-        if start is not None:
-            assert points[0] == start
-        bends, _, _ = optimum(ring, visibility, start=start)
-        assert route.bends_lower_bound <= bends <= route.bends <= bends + 2, (kind, ring, start)
-        over[route.bends - bends] += 1
-        general += route.solver == "heuristic::joined_route"
+        points = _assert_route_from(route, ring, start, visibility)
+        assert route.bends_lower_bound <= bends <= route.bends, (kind, ring, start)
+        if route.proven_optimal:
+            assert (route.bends, route_length(points)) == (bends, length), (kind, ring, start)
+            proven += 1
+        else:
+            assert route.algorithm == "heuristic"
+        heuristic = orthowatch.solve(ring, visibility=visibility, start=start,
+                                     algorithm="heuristic")
+        _assert_route_from(heuristic, ring, start, visibility)
+        assert not heuristic.proven_optimal
+        assert bends <= heuristic.bends <= bends + 2, (kind, ring, start)
+        over[heuristic.bends - bends] += 1
+        joined += heuristic.solver == "heuristic::joined_route"
     cases = sum(over.values())
-    assert general >= cases // 4  # the sweep reaches the joined route, not only the optimum
+    assert joined >= cases // 4  # the sweep reaches the joined route, not only the paper's
     assert over[0] >= 0.9 * cases, over
+    assert proven >= 0.99 * cases  # auto's search finishes on nearly every small floor
 
 
 def test_office_plans_are_covered_with_a_bound():
@@ -114,22 +181,50 @@ def test_a_school_floor_gets_a_route():
             assert 6 <= route.bends_lower_bound <= route.bends  # force optimum; a bound instead
 
 
-def test_interior_start_on_a_monotone_polygon():
-    """The exact programmes take boundary starts; auto takes an interior start too, with the
-    heuristic, and says so."""
-    u = [(0, 0), (3, 0), (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)]
+def test_interior_start_on_a_general_floor():
+    """From a start inside a polygon monotone in neither direction "optimal" (and so auto)
+    runs the search over every route, and the heuristic the joined route; a start outside P is
+    refused by every algorithm, naming the point. (Interior starts of monotone polygons:
+    test_optimal_interior_start.py.)"""
+    _, ring, _ = next(_general_polygons())
+    start = _cell_centre(ring)
     for visibility in orthowatch.VISIBILITY_MODELS:
-        route = orthowatch.solve(u, visibility=visibility, start=(0.5, 2))
-        assert route.points[0].tolist() == [0.5, 2] and route.algorithm == "heuristic"
-        assert not route.proven_optimal
-        bends, _, _ = optimum(u, visibility, start=(0.5, 2))
-        assert route.bends_lower_bound <= bends <= route.bends
-        with pytest.raises(orthowatch.InvalidStartError, match="boundary"):
-            orthowatch.solve(u, visibility=visibility, start=(0.5, 2), algorithm="optimal")
-    with pytest.raises(orthowatch.InvalidStartError, match=r"\(1.5, 2\) is not in the polygon"):
-        orthowatch.solve(u, start=(1.5, 2))
+        bends, length, _ = optimum(ring, visibility, start=start)
+        for algorithm in ("auto", "optimal"):
+            route = orthowatch.solve(ring, visibility=visibility, start=start,
+                                     algorithm=algorithm)
+            assert route.points[0].tolist() == list(start) and route.algorithm == "optimal"
+            assert route.proven_optimal and route.solver == "optimal::simple_polygon_search"
+            assert (route.bends, route_length(route.points.tolist())) == (bends, length)
+        heuristic = orthowatch.solve(ring, visibility=visibility, start=start,
+                                     algorithm="heuristic")
+        assert heuristic.solver == "heuristic::joined_route" and not heuristic.proven_optimal
+        assert heuristic.bends_lower_bound <= bends <= heuristic.bends
+    u = [(0, 0), (3, 0), (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)]
+    for algorithm in ("auto", "optimal", "heuristic", "paper"):
+        with pytest.raises(orthowatch.InvalidStartError, match=r"\(1.5, 2\) is not in the"):
+            orthowatch.solve(u, start=(1.5, 2), algorithm=algorithm)
+    with pytest.raises(orthowatch.InvalidStartError, match="not on the boundary"):
+        orthowatch.solve(u, start=(0.5, 2), algorithm="paper")
     with pytest.raises(orthowatch.InvalidStartError, match="not in the polygon"):
         orthowatch.bends_lower_bound(u, start=(1.5, 2))
+
+
+def test_optimal_stops_at_its_step_limit_on_an_office_plan():
+    """The search is exponential in the bends: on a 72-vertex office plan it stops at its
+    limit with StepLimitError naming Theorem 11, and auto returns the heuristic's route."""
+    plan = orthowatch.generate(30, kind="office", seed=0)
+    for visibility in orthowatch.VISIBILITY_MODELS:
+        with pytest.raises(orthowatch.StepLimitError, match="Theorem 11") as info:
+            orthowatch.solve(plan, visibility=visibility, algorithm="optimal")
+        assert "monotone in neither direction" in str(info.value)
+        route = orthowatch.solve(plan, visibility=visibility)
+        assert route.algorithm == "heuristic" and not route.proven_optimal
+        assert route.solver == "heuristic::joined_route"
+    _, small, _ = next(_general_polygons())
+    with pytest.raises(orthowatch.StepLimitError, match="Theorem 11"):
+        orthowatch.solve(small, algorithm="optimal", max_steps=1)
+    assert orthowatch.solve(small, algorithm="optimal").proven_optimal
 
 
 def test_auto_returns_its_best_route_at_the_step_limit():

@@ -131,9 +131,11 @@ def test_optimal_handles_all_distinct_heights():
     assert (route.bends, exact_length(route.points)) == (bends, length)
 
 
-def test_optimal_refuses_non_monotone_polygons():
+def test_optimal_on_a_large_non_monotone_polygon_stops_at_its_step_limit():
+    """A polygon monotone in neither direction goes to the search over every route
+    (Theorem 11), exponential in the bends: a 40-vertex spiral is over its limit."""
     spiral = orthowatch.generate(40, kind="spiral", seed=2)
-    with pytest.raises(orthowatch.NotMonotoneError, match="nor is it y-monotone"):
+    with pytest.raises(orthowatch.StepLimitError, match="neither direction.*Theorem 11"):
         orthowatch.solve(spiral, algorithm="optimal")
 
 
@@ -147,10 +149,10 @@ def test_cli_runs_the_optimal_algorithm(tmp_path):
     assert result["algorithm"] == "optimal"
     assert result["bends"] == 0 and result["length"] == 1.0
     bad = subprocess.run([sys.executable, "-m", "orthowatch", "solve", str(path), "--algorithm",
-                          "optimal", "--start", "1.5", "0.5"],  # inside P, off its boundary
+                          "optimal", "--start", "1.5", "2"],  # in the notch, outside P
                          capture_output=True, text=True)
     assert bad.returncode == 2
-    assert len(bad.stderr.strip().splitlines()) == 1 and "boundary" in bad.stderr
+    assert len(bad.stderr.strip().splitlines()) == 1 and "not in the polygon" in bad.stderr
 
 
 def test_optimal_lengths_are_exact_at_extreme_magnitudes():
@@ -210,8 +212,9 @@ def test_cli_takes_max_steps(tmp_path):
 
 @pytest.mark.parametrize("visibility", ["rect", "axis"])
 def test_the_default_runs_optimal_on_monotone_polygons_and_paper_on_path_polygons(visibility):
-    """algorithm="auto" (the default) is "optimal" exactly when the polygon is x- or y-monotone
-    in a frame the orientation allows; Route.algorithm says which ran."""
+    """algorithm="auto" (the default) is "optimal" when the polygon is x- or y-monotone in a
+    frame the orientation allows, or when the search over every route finishes within auto's
+    steps; else the heuristic. Route.algorithm says which ran."""
     monotone = [orthowatch.generate(slabs=1 + seed % 8, seed=seed) for seed in range(40)]
     combs = [np.array(P)[:, ::-1] for P in monotone[:10]]  # y-monotone, mostly not x-monotone
     for P in monotone + combs:
@@ -223,20 +226,27 @@ def test_the_default_runs_optimal_on_monotone_polygons_and_paper_on_path_polygon
                                                               want.orientation)
     paths = [orthowatch.generate(40, kind=kind, seed=seed)
              for kind in ("snake", "spiral") for seed in range(5)]
+    search = next(r for r in orthowatch.solver_table()
+                  if r["function"] == "optimal::simple_polygon_search")
     ran = set()
     for P in paths:  # snakes are y-monotone, spirals monotone in neither direction
         got = orthowatch.solve(P, visibility=visibility)
-        try:
+        if got.algorithm == "optimal":
             want = orthowatch.solve(P, visibility=visibility, algorithm="optimal")
-        except orthowatch.NotMonotoneError:
+        else:  # the search did not finish within auto's steps: the heuristic's route
+            with pytest.raises(orthowatch.StepLimitError, match="Theorem 11"):
+                orthowatch.solve(P, visibility=visibility, algorithm="optimal",
+                                 max_steps=search["auto_max_steps"])
             want = orthowatch.solve(P, visibility=visibility, algorithm="heuristic")
         assert got.algorithm == want.algorithm
         assert got.points.tolist() == want.points.tolist()
         ran.add(got.algorithm)
     assert ran == {"optimal", "heuristic"}
-    # A pinned frame counts: the comb is y-monotone, not x-monotone.
+    # A pinned frame counts for the monotone programmes: the comb is y-monotone, not
+    # x-monotone, so in the x frame the search (which has no frame) answers.
     comb = [(0, 0), (3, 0), (3, 1), (1, 1), (1, 2), (3, 2), (3, 3), (0, 3)]
-    assert orthowatch.solve(comb, visibility=visibility, orientation="x").algorithm == "heuristic"
+    in_x = orthowatch.solve(comb, visibility=visibility, orientation="x")
+    assert in_x.solver == "optimal::simple_polygon_search"
     in_y = orthowatch.solve(comb, visibility=visibility)
     assert (in_y.algorithm, in_y.orientation) == ("optimal", "y")
 

@@ -117,10 +117,11 @@ def test_optimal_axis_in_any_frame_equals_the_brute_force():
     assert answered == 300 * 6, answered
 
 
-def test_optimal_axis_refuses_a_start_off_the_boundary():
+def test_optimal_axis_refuses_a_start_outside_p():
+    """Theorem 8 takes every start in P (test_optimal_interior_start.py), none outside it."""
     Z = [(0, 0), (2, 0), (2, 2), (3, 2), (3, 3), (1, 3), (1, 1), (0, 1)]
-    with pytest.raises(orthowatch.InvalidStartError):
-        orthowatch.solve(Z, visibility="axis", algorithm="optimal", start=(0.5, 0.5))
+    with pytest.raises(orthowatch.InvalidStartError, match=r"\(2\.5, 0\.5\) is not in"):
+        orthowatch.solve(Z, visibility="axis", algorithm="optimal", start=(2.5, 0.5))
 
 
 def test_optimal_axis_is_never_worse_than_the_paper_or_the_heuristic():
@@ -166,9 +167,9 @@ def test_cli_runs_optimal_axis_from_a_wall(tmp_path):
     out = subprocess.run(base + ["--start", "0", "0"], capture_output=True, text=True, check=True)
     result = json.loads(out.stdout)
     assert result["algorithm"] == "optimal" and result["route"] == [[0, 0], [1, 0], [1, 3]]
-    bad = subprocess.run(base + ["--start", "0.5", "0.5"], capture_output=True, text=True)
-    assert bad.returncode == 2  # inside P, not on its boundary
-    assert len(bad.stderr.strip().splitlines()) == 1 and "boundary" in bad.stderr
+    bad = subprocess.run(base + ["--start", "2.5", "0.5"], capture_output=True, text=True)
+    assert bad.returncode == 2  # outside P
+    assert len(bad.stderr.strip().splitlines()) == 1 and "not in the polygon" in bad.stderr
 
 
 def test_optimal_axis_lengths_are_exact_at_extreme_magnitudes():

@@ -31,6 +31,7 @@ import orthowatch
 
 from tests.oracles.brute_optimal import optimum
 from tests.solvers.starts import box_of, starts_of, wall_starts
+from tests.support.floor_shapes import monotone
 from tests.support.sweep import FULL, boundary_starts, exact_length
 from tests.theory.end_constraints import as_fraction_ring
 from tests.theory.normal_form import fixed_through_boxes
@@ -88,11 +89,7 @@ def test_optimal_from_a_start_in_any_frame_equals_the_brute_force():
 
 def not_y_monotone(P) -> bool:
     """Is P not y-monotone (so that the y frame's boxes do not apply)?"""
-    try:
-        orthowatch.solve(P, algorithm="optimal", orientation="y")
-    except orthowatch.NotMonotoneError:
-        return True
-    return False
+    return not monotone([tuple(p) for p in P.tolist()], 1)
 
 
 @pytest.mark.parametrize("n", [40, 120, 400])
@@ -156,9 +153,9 @@ def test_cli_runs_the_optimal_algorithm_from_a_start(tmp_path):
     result = json.loads(out.stdout)
     assert result["bends"] == 1 and result["length"] == 3.0
     assert result["route"][0] == [0, 0]
-    bad = subprocess.run(cmd + ["0.5", "0.5"], capture_output=True, text=True)  # inside P
+    bad = subprocess.run(cmd + ["2.5", "0.5"], capture_output=True, text=True)  # outside P
     assert bad.returncode == 2
-    assert len(bad.stderr.strip().splitlines()) == 1 and "boundary" in bad.stderr
+    assert len(bad.stderr.strip().splitlines()) == 1 and "not in the polygon" in bad.stderr
 
 
 def test_the_boxes_of_the_z_polygon():

@@ -4,7 +4,8 @@ route a row returns keeps the row's promise, checked by the independent oracles.
 - A row is reached: some case of the sweep below is answered by it (``Route.solver``).
 - The row's tags hold for the case it answered: the algorithm and the model, the start kind (no
   start for "none"; a start on an end wall of the frame for "end wall"; the route begins at the
-  start for every kind that takes one, an interior start only for "any point"), the polygon
+  start for every kind that takes one, an interior start only for "end box", "anywhere" and
+  "any point"), the polygon
   class (an x-monotone row ran in a frame where P is monotone, a path-polygon row where it is
   not).
 - Every route covers P (the brute-force checker, which shares no code with the solver; the
@@ -119,10 +120,14 @@ def _answered():
                         route = orthowatch.solve(vertices, visibility=visibility,
                                                  algorithm=algorithm, start=start)
                     except orthowatch.NotMonotoneError:
-                        continue  # "optimal" on a spiral, "paper" on a general floor
+                        assert algorithm == "paper"
+                        continue  # "paper" on a general floor
+                    except orthowatch.StepLimitError:
+                        assert algorithm == "optimal"
+                        continue  # the search, on the larger spirals
                     except orthowatch.InvalidStartError:
-                        assert algorithm != "heuristic" and not _on_boundary(vertices, start)
-                        continue  # an interior start: only "any point" rows take it
+                        assert algorithm == "paper" and not _on_boundary(vertices, start)
+                        continue  # an interior start: the paper's method takes none
                     by_row[(algorithm, route.solver)].append((vertices, start, route))
     return by_row
 
@@ -164,7 +169,7 @@ def test_row_tags_hold(row):
             assert start is None
         elif row["start"] in ("end box", "end wall", "anywhere"):
             assert start is not None and route.points[0].tolist() == list(start)
-            assert _on_boundary(vertices, start)
+            assert row["start"] != "end wall" or _on_boundary(vertices, start)
         elif start is not None:  # "any" and "any point"
             assert route.points[0].tolist() == list(start)
             assert row["start"] == "any point" or _on_boundary(vertices, start)

@@ -155,3 +155,32 @@ def general_floor(rng: random.Random) -> Tuple[str, List[Tuple[int, int]]]:
     """A shape of a random kind, and its kind."""
     kind = rng.choice(sorted(KINDS))
     return kind, floor(kind, rng)
+
+
+def monotone(ring: List[Tuple[float, float]], axis: int) -> bool:
+    """Monotone along ``axis`` (0: x): exactly two of the edges across that axis are local
+    extrema of the boundary (the edges at the two ends)."""
+    n, extrema = len(ring), 0
+    for i in range(n):
+        a, b = ring[i], ring[(i + 1) % n]
+        if a[axis] != b[axis]:
+            continue
+        before, after = ring[i - 1], ring[(i + 2) % n]
+        if (before[axis] < a[axis]) != (after[axis] > b[axis]):
+            extrema += 1
+    return extrema == 2
+
+
+def stretched(ring: List[Tuple[int, int]], rng: random.Random) -> List[Tuple[float, float]]:
+    """The ring with each axis's integer values mapped increasingly onto sums of random gaps
+    that are not integers (0.1, 0.3, ... have no exact binary form): the same shape up to the
+    order type, so the same routes, but lengths that a double sum could round."""
+    def axis_map(values):
+        out, at = {}, rng.choice((-0.7, 0.0, 2.3))
+        for v in sorted(set(values)):
+            out[v] = at
+            at += rng.choice((0.1, 0.3, 0.7, 1.1, 2.5))
+        return out
+
+    mx, my = axis_map(p[0] for p in ring), axis_map(p[1] for p in ring)
+    return [(mx[x], my[y]) for x, y in ring]

@@ -13,13 +13,13 @@
 
 namespace orthowatch {
 
-// paper: the seed paper's method (docs/theory/paper-method.md). heuristic: the paper's route,
-// simplified while an exact coverage test allows; best effort, not optimal. optimal: fewest
-// bends, then least length, over all routes, for x- or y-monotone polygons. automatic (the
-// default, "auto"): optimal when the polygon is monotone in a frame that the orientation allows,
-// else paper. The choice depends on the polygon's shape only: a step-limit error of optimal is
-// raised, never answered by paper instead. Which solver runs for which case is the solver table
-// (solvers/table.hpp).
+// paper: the seed paper's method (docs/theory/paper-method.md). heuristic: best effort, not
+// optimal: the paper's route simplified while an exact coverage test allows, or the joined route
+// (docs/theory/joined-route.md). optimal: fewest bends, then least length, over all routes: the
+// exact programmes for x- or y-monotone polygons, else the search over every route (Theorem 11),
+// each with a step limit. automatic (the default, "auto"): optimal where it finishes (the search
+// with fewer steps), else the heuristic's route (solvers/dispatch.hpp). Which solver runs for
+// which case is the solver table (solvers/table.hpp).
 enum class algorithm { automatic, paper, heuristic, optimal };
 
 inline const char* algorithm_name(algorithm a) {
@@ -61,7 +61,7 @@ inline orientation parse_orientation(const std::string& name) {
 struct solve_options {
   visibility model = visibility::rect;
   algorithm method = algorithm::automatic;
-  std::optional<point> start;  // fixed variant: a point on the boundary of P
+  std::optional<point> start;  // fixed variant: a point of P (paper: on its boundary)
   orientation frame = orientation::automatic;
   // The step limit of the exact programmes (the solver table's step-limited rows), after which
   // they stop with invalid_argument_error; empty for each row's default.

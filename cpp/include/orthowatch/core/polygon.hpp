@@ -353,15 +353,6 @@ inline bool on_boundary(const ring& r, point p) {
   return false;
 }
 
-// Throws invalid_start_error unless p is a finite point on the boundary of the ring.
-inline void check_start(const ring& r, point p) {
-  if (!std::isfinite(p.x) || !std::isfinite(p.y))
-    throw invalid_start_error("start point has a non-finite coordinate");
-  if (!on_boundary(r, p))
-    throw invalid_start_error("start point " + detail::format_point(p) +
-                              " is not on the boundary of the polygon");
-}
-
 // Throws invalid_start_error unless p is a finite point of P (the closed region of the ring):
 // on the boundary, or inside by the even-odd rule on a ray to the right.
 inline void check_in_polygon(const ring& r, point p) {
@@ -377,6 +368,15 @@ inline void check_in_polygon(const ring& r, point p) {
   if (!inside)
     throw invalid_start_error("start point " + detail::format_point(p) +
                               " is not in the polygon");
+}
+
+// Throws invalid_start_error unless p is a finite point on the boundary of the ring (saying
+// whether it is outside P or inside it).
+inline void check_start(const ring& r, point p) {
+  check_in_polygon(r, p);
+  if (!on_boundary(r, p))
+    throw invalid_start_error("start point " + detail::format_point(p) +
+                              " is not on the boundary of the polygon (it is inside)");
 }
 
 }  // namespace orthowatch

@@ -42,8 +42,14 @@ struct framed_route {
   const solver_case* row;
 };
 
-// Which rows a frame may try: all, or only those without a step limit (the linear ones).
-enum class rows_allowed { all, linear_only };
+// Which rows a frame may try. monotone: the rows for x-monotone polygons and path polygons.
+// linear_only: those of them without a step limit. any_simple: the rows for any simple polygon.
+enum class rows_allowed { monotone, linear_only, any_simple };
+
+inline bool row_allowed(const solver_case& row, rows_allowed allowed) {
+  if ((row.shape == polygon_class::simple) != (allowed == rows_allowed::any_simple)) return false;
+  return allowed != rows_allowed::linear_only || row.default_max_steps == 0;
+}
 
 // The first row of `method` and the model, in table order, that takes the start and returns a
 // route for ring r (in the frame given). A row for x-monotone polygons that finds r is not
@@ -51,13 +57,13 @@ enum class rows_allowed { all, linear_only };
 // left, that error goes to the caller.
 inline std::optional<framed_route> solve_in_frame(const ring& r, const std::optional<point>& start,
                                                   const solve_options& options, algorithm method,
-                                                  rows_allowed allowed = rows_allowed::all) {
+                                                  rows_allowed allowed = rows_allowed::monotone) {
   const frame_input in(r, start, options.model);
   std::optional<not_monotone_error> not_x_monotone;
   for (const solver_case& row : solver_table()) {
     if (row.method != method || !takes_model(row.model, options.model)) continue;
     if (!takes_start(row.start, start.has_value())) continue;
-    if (allowed == rows_allowed::linear_only && row.default_max_steps != 0) continue;
+    if (!row_allowed(row, allowed)) continue;
     if (not_x_monotone && row.shape == polygon_class::x_monotone) continue;
     try {
       const std::size_t max_steps = options.max_steps.value_or(row.default_max_steps);
@@ -76,7 +82,7 @@ inline std::optional<framed_route> solve_in_frame(const ring& r, const std::opti
 
 inline std::optional<framed_route> solve_in_y_frame(const double* xy, std::size_t n,
                                                     const solve_options& options, algorithm method,
-                                                    rows_allowed allowed = rows_allowed::all) {
+                                                    rows_allowed allowed = rows_allowed::monotone) {
   return in_y_frame(xy, n, options.start, [&](const ring& r, const std::optional<point>& start) {
     return solve_in_frame(r, start, options, method, allowed);
   });
@@ -122,10 +128,12 @@ inline solution paper_solution(const double* xy, std::size_t n, const solve_opti
   return {std::move(in_x->found), orientation::x, paper, in_x->row};
 }
 
-// The optimal route: one frame in which P is monotone, x first. Under "rect" with a start
-// outside the x frame's end boxes, a polygon monotone in both directions tries the y frame's
-// linear rows (its end boxes, Theorem 3) before the x frame's search (Theorem 9).
-inline solution optimal_solution(const double* xy, std::size_t n, const solve_options& options) {
+// The optimal route of a monotone polygon, from no start or any start in P: one frame in which
+// P is monotone, x first. Under "rect" with a start outside the x frame's end boxes, a polygon
+// monotone in both directions tries the y frame's linear rows (its end boxes, Theorem 3) before
+// the x frame's search (Theorem 9).
+inline solution monotone_optimal_solution(const double* xy, std::size_t n,
+                                          const solve_options& options) {
   const algorithm optimal = algorithm::optimal;
   const std::optional<point>& start = options.start;
   if (options.frame != orientation::y) {
@@ -133,7 +141,8 @@ inline solution optimal_solution(const double* xy, std::size_t n, const solve_op
     try {
       const bool y_boxes_first = options.frame == orientation::automatic && start &&
                                  options.model == visibility::rect && is_y_monotone(r);
-      const rows_allowed first = y_boxes_first ? rows_allowed::linear_only : rows_allowed::all;
+      const rows_allowed first =
+          y_boxes_first ? rows_allowed::linear_only : rows_allowed::monotone;
       if (std::optional<framed_route> in_x = solve_in_frame(r, start, options, optimal, first))
         return {std::move(in_x->found), orientation::x, optimal, in_x->row};
       if (std::optional<framed_route> in_y =
@@ -151,6 +160,37 @@ inline solution optimal_solution(const double* xy, std::size_t n, const solve_op
   }
   framed_route in_y = *solve_in_y_frame(xy, n, options, optimal);
   return {std::move(in_y.found), orientation::y, optimal, in_y.row};
+}
+
+// The search over every route on the grid (a polygon monotone in neither direction), on the
+// caller's own polygon, from `incumbent` when one is known. The search checks
+// that the start is in P.
+inline solution searched_solution(const double* xy, std::size_t n, const solve_options& options,
+                                  const route* incumbent = nullptr) {
+  const ring r = ring::from_xy(xy, n);
+  check_simple(r);
+  frame_input in(r, options.start, options.model);
+  in.set_incumbent(incumbent);
+  for (const solver_case& row : solver_table()) {
+    if (row.method != algorithm::optimal || !takes_model(row.model, options.model)) continue;
+    if (!row_allowed(row, rows_allowed::any_simple)) continue;
+    const std::size_t automatic = row.auto_max_steps ? row.auto_max_steps : row.default_max_steps;
+    const std::size_t limit = options.max_steps.value_or(incumbent ? automatic
+                                                                   : row.default_max_steps);
+    if (std::optional<route> found = row.run(in, limit))
+      return {std::move(*found), orientation::x, algorithm::optimal, &row};
+  }
+  throw std::logic_error("orthowatch: the solver table has no search for simple polygons");
+}
+
+// The optimal route: the monotone programmes where they apply, else the search.
+inline solution optimal_solution(const double* xy, std::size_t n, const solve_options& options) {
+  try {
+    return monotone_optimal_solution(xy, n, options);
+  } catch (const not_monotone_error&) {
+    // monotone in neither direction, or not in the frame asked for: the search has no frame
+  }
+  return searched_solution(xy, n, options);
 }
 
 // The joined route (any simple polygon, any start in P), on the caller's own polygon.
@@ -187,10 +227,12 @@ inline solution heuristic_solution(const double* xy, std::size_t n, const solve_
 }  // namespace detail
 
 // Solves for `n` vertices given as interleaved x, y doubles, reading the memory only.
-// automatic: optimal when P is monotone in a frame that `options.frame` allows and the start is
-// on the boundary; else, and when an exact programme stops at its step limit, the heuristic
-// (the paper's route for path polygons above heuristic::simplify_max_vertices vertices). It
-// fails only on input that is not a simple orthogonal polygon, or a start outside P.
+// automatic: optimal when P is monotone in a frame that `options.frame` allows, else the
+// heuristic's route, replaced by the search's optimum when the search
+// finishes within the table's auto_max_steps; when an exact programme stops at its step limit,
+// the heuristic (the paper's route for path polygons above heuristic::simplify_max_vertices
+// vertices). It fails only on input that is not a simple orthogonal polygon, or a start
+// outside P.
 inline solution dispatch(const double* xy, std::size_t n, const solve_options& options) {
   switch (options.method) {
     case algorithm::paper: return detail::paper_solution(xy, n, options);
@@ -198,16 +240,20 @@ inline solution dispatch(const double* xy, std::size_t n, const solve_options& o
     case algorithm::optimal: return detail::optimal_solution(xy, n, options);
     case algorithm::automatic: break;
   }
+  const bool simplify = n <= heuristic::simplify_max_vertices;
   try {
-    return detail::optimal_solution(xy, n, options);
+    return detail::monotone_optimal_solution(xy, n, options);
   } catch (const not_monotone_error&) {
-    // No theorem covers a polygon monotone in neither allowed frame.
+    // No programme for monotone polygons applies: the search, from the heuristic's route.
   } catch (const step_limit_error&) {
-    // The exact programme stopped; the best covering route instead.
-  } catch (const invalid_start_error&) {
-    // A start inside P (the exact programmes take boundary starts), or outside (said below).
+    return detail::heuristic_solution(xy, n, options, simplify);
   }
-  return detail::heuristic_solution(xy, n, options, n <= heuristic::simplify_max_vertices);
+  solution best = detail::heuristic_solution(xy, n, options, simplify);
+  try {
+    return detail::searched_solution(xy, n, options, &best.found);
+  } catch (const step_limit_error&) {
+    return best;  // the search did not finish in auto's steps
+  }
 }
 
 }  // namespace orthowatch

@@ -72,7 +72,7 @@ auto in_y_frame(const double* xy, std::size_t n, const std::optional<point>& sta
       rethrow_in_caller_frame(e);
     }
   } catch (const invalid_start_error&) {
-    check_start(ring::from_xy(xy, n), *start);
+    check_start(ring::from_xy(xy, n), *start);  // outside P, or (the paper's) inside it
     throw;
   } catch (const invalid_polygon_error& e) {
     if (e.which() != defect::self_intersection) throw;

@@ -27,6 +27,7 @@
 #include "../optimal/rect_start_anywhere.hpp"
 #include "../optimal/rect_start_in_end_box.hpp"
 #include "../optimal/rect_without_start.hpp"
+#include "../optimal/simple_polygon_search.hpp"
 #include "../options.hpp"
 #include "../paper/path_polygon.hpp"
 #include "../paper/x_monotone.hpp"
@@ -35,8 +36,8 @@ namespace orthowatch {
 
 // The start a row takes. none: the float variant. end_box ("rect"): a start that sees all of P
 // on one side of it, U_L or U_R (Theorem 3). end_wall ("axis"): a start on the leftmost or the
-// rightmost wall (Theorem 4). anywhere: any point on the boundary of P. any: none or anywhere.
-// any_point: none, or any point of P, on the boundary or inside.
+// rightmost wall (Theorem 4). anywhere: any point of P, on the boundary or inside. any: none, or
+// any point on the boundary of P. any_point: none, or any point of P.
 enum class start_kind { none, end_box, end_wall, anywhere, any, any_point };
 
 // The visibility models a row takes.
@@ -100,9 +101,12 @@ class frame_input {
     if (!slabs_) slabs_ = decompose_x_monotone(ring_);
     return *slabs_;
   }
-  // The start, checked to lie on the boundary of P (invalid_start_error otherwise).
+  // A covering route already found (by dispatch), for a search to start from; or null.
+  const route* incumbent() const { return incumbent_; }
+  void set_incumbent(const route* found) { incumbent_ = found; }
+  // The start, checked to lie in P (invalid_start_error otherwise).
   point checked_start() const {
-    if (!start_checked_) check_start(ring_, *start_);
+    if (!start_checked_) check_in_polygon(ring_, *start_);
     start_checked_ = true;
     return *start_;
   }
@@ -113,6 +117,7 @@ class frame_input {
   visibility model_;
   mutable std::optional<slabs> slabs_;
   mutable bool start_checked_ = false;
+  const route* incumbent_ = nullptr;
 };
 
 // One row. `run` returns the route in the frame, or std::nullopt when the start is not of the
@@ -126,6 +131,7 @@ struct solver_case {
   guarantee promise;
   const char* cost;
   std::size_t default_max_steps;  // 0: not step-limited
+  std::size_t auto_max_steps;     // the limit under algorithm "auto"; 0: default_max_steps
   std::size_t max_vertices;       // 0: no limit on the polygon's size
   const char* basis;              // the result it rests on
   const char* doc;                // where that is written down
@@ -168,10 +174,12 @@ inline std::optional<route> run_paper_path_polygon(const frame_input& in, std::s
 inline std::optional<route> run_refinement(const frame_input&, std::size_t) { return std::nullopt; }
 // Defined below the table: its pieces are solved by the table's own rows.
 inline std::optional<route> run_joined(const frame_input& in, std::size_t);
+// Defined below the table: the joined route is its incumbent.
+inline std::optional<route> run_simple_polygon_search(const frame_input& in, std::size_t limit);
 
 }  // namespace detail
 
-inline constexpr std::size_t solver_count = 10;
+inline constexpr std::size_t solver_count = 11;
 
 // The table, in dispatch order: within one algorithm and model the first row that takes the
 // start and returns a route wins.
@@ -182,41 +190,48 @@ inline const std::array<solver_case, solver_count>& solver_table() {
   using c = polygon_class;
   static const std::array<solver_case, solver_count> rows{{
       {a::optimal, v::rect, k::none, c::x_monotone, "optimal::rect_without_start",
-       guarantee::proven_optimal, "O(n)", 0, 0, "Theorems 1 and 2",
+       guarantee::proven_optimal, "O(n)", 0, 0, 0, "Theorems 1 and 2",
        "docs/theory/chain-programme-linear.md", &detail::run_rect_without_start},
       {a::optimal, v::rect, k::end_box, c::x_monotone, "optimal::rect_start_in_end_box",
-       guarantee::proven_optimal, "O(n)", 0, 0, "Theorem 3", "docs/theory/rect-start-in-box.md",
+       guarantee::proven_optimal, "O(n)", 0, 0, 0, "Theorem 3", "docs/theory/rect-start-in-box.md",
        &detail::run_rect_start_in_end_box},
       {a::optimal, v::rect, k::anywhere, c::x_monotone, "optimal::rect_start_anywhere",
        guarantee::proven_optimal, "A* over every route; finite, no polynomial bound proved",
-       optimal::rect_start_anywhere_max_steps, 0, "Theorem 9",
+       optimal::rect_start_anywhere_max_steps, 0, 0, "Theorem 9",
        "docs/theory/rect-start-anywhere.md", &detail::run_rect_start_anywhere},
       {a::optimal, v::axis, k::none, c::x_monotone, "optimal::axis_without_start",
        guarantee::proven_optimal, "exact staircase programme, polynomial",
-       optimal::axis_without_start_max_steps, 0, "Theorem 7",
+       optimal::axis_without_start_max_steps, 0, 0, "Theorem 7",
        "docs/theory/axis-float-programme.md", &detail::run_axis_without_start},
       {a::optimal, v::axis, k::end_wall, c::x_monotone, "optimal::axis_start_on_end_wall",
-       guarantee::proven_optimal, "O(n)", 0, 0, "Theorem 4", "docs/theory/axis-start-on-wall.md",
+       guarantee::proven_optimal, "O(n)", 0, 0, 0, "Theorem 4", "docs/theory/axis-start-on-wall.md",
        &detail::run_axis_start_on_end_wall},
       {a::optimal, v::axis, k::anywhere, c::x_monotone, "optimal::axis_start_anywhere",
        guarantee::proven_optimal, "A* over every route, polynomial",
-       optimal::axis_start_anywhere_max_steps, 0, "Theorem 8",
+       optimal::axis_start_anywhere_max_steps, 0, 0, "Theorem 8",
        "docs/theory/axis-start-anywhere.md", &detail::run_axis_start_anywhere},
+      {a::optimal, v::both, k::any_point, c::simple, "optimal::simple_polygon_search",
+       guarantee::proven_optimal,
+       "exhaustive search over the grid's routes, pruned by bounds; exponential in the bends",
+       optimal::simple_polygon_search_max_steps, optimal::simple_polygon_search_auto_max_steps, 0,
+       "Theorem 11",
+       "docs/theory/simple-polygon-search.md", &detail::run_simple_polygon_search},
       {a::paper, v::both, k::any, c::x_monotone, "paper::x_monotone_route", guarantee::covering,
-       "O(n)", 0, 0, "the seed paper, corrected", "docs/theory/paper-method.md",
+       "O(n)", 0, 0, 0, "the seed paper, corrected", "docs/theory/paper-method.md",
        &detail::run_paper_x_monotone},
       {a::paper, v::both, k::any, c::path_polygon, "paper::path_polygon_route",
-       guarantee::covering, "O(n log n)", 0, 0, "the seed paper's section IV, corrected",
+       guarantee::covering, "O(n log n)", 0, 0, 0, "the seed paper's section IV, corrected",
        "docs/theory/paper-method.md", &detail::run_paper_path_polygon},
       {a::heuristic, v::both, k::any, c::x_monotone_or_path_polygon,
        "heuristic::simplified_route", guarantee::covering,
-       "O((n + k) log(n + k)) per move tried", 0, heuristic::max_vertices,
+       "O((n + k) log(n + k)) per move tried", 0, 0,
+       heuristic::max_vertices,
        "the paper's route, simplified while it covers", "docs/theory/heuristic.md",
        &detail::run_refinement},
       {a::heuristic, v::both, k::any_point, c::simple, "heuristic::joined_route",
        guarantee::covering,
        "O(n log n) and the pieces' rows; then O((n + k) log(n + k)) per move tried, n <= 400",
-       0, 0, "path pieces of the dual tree, solved by the rows above and joined",
+       0, 0, 0, "path pieces of the dual tree, solved by the rows above and joined",
        "docs/theory/joined-route.md", &detail::run_joined},
   }};
   return rows;
@@ -272,6 +287,14 @@ inline std::optional<route> run_joined(const frame_input& in, std::size_t) {
     return solve_piece_by_rows(xy, n, model);
   };
   return heuristic::joined_route(in.polygon(), model, in.start(), pieces);
+}
+
+inline std::optional<route> run_simple_polygon_search(const frame_input& in, std::size_t limit) {
+  const optimal::incumbent_route joined = [&in]() -> std::optional<route> {
+    if (in.incumbent()) return *in.incumbent();
+    return run_joined(in, 0);
+  };
+  return optimal::simple_polygon_search(in.polygon(), in.model(), in.start(), limit, joined);
 }
 
 }  // namespace detail

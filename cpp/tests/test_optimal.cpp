@@ -552,7 +552,11 @@ TEST_CASE("Theorems 8 and 9's A* bounds are consistent: no move lowers them more
       s.lo.push_back(lo);
       s.hi.push_back(hi);
     }
-    const point start{s.x[rng() % s.x.size()] + 0.5 * (rng() % 2), s.lo[0]};
+    // A slab boundary, or halfway into the slab right of it (never past the last boundary:
+    // start_grid's precondition, issue 23).
+    const std::size_t at = rng() % s.x.size();
+    const double into = at + 1 < s.x.size() ? 0.5 * static_cast<double>(rng() % 2) : 0.0;
+    const point start{s.x[at] + into, s.lo[0]};
     const orthowatch::detail::start_grid g(s, start);
     const orthowatch::detail::rest_bounds rest(g);
     const std::size_t n = g.x.size();

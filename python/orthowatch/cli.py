@@ -53,13 +53,15 @@ def _build_parser() -> argparse.ArgumentParser:
     solve_cmd.add_argument("file", help="polygon JSON or GeoJSON file, '-' for stdin")
     solve_cmd.add_argument("--visibility", choices=VISIBILITY_MODELS, default="rect")
     solve_cmd.add_argument("--algorithm", choices=ALGORITHMS, default="auto",
-                           help="auto (default): optimal for x- or y-monotone polygons, "
-                           "else paper")
+                           help="auto (default): optimal where it finishes (monotone "
+                           "polygons; small others, by a search), else heuristic")
     solve_cmd.add_argument("--orientation", choices=ORIENTATIONS, default="auto")
-    solve_cmd.add_argument("--start", nargs=2, type=float, metavar=("X", "Y"))
+    solve_cmd.add_argument("--start", nargs=2, type=float, metavar=("X", "Y"),
+                           help="where the route begins: any point of the polygon (paper: on "
+                           "its boundary)")
     solve_cmd.add_argument("--max-steps", type=int, metavar="N",
                            help="step limit of algorithm 'optimal''s exact programmes "
-                           "(also when auto picks it)")
+                           "and search (also under auto)")
     solve_cmd.add_argument("--json", action="store_true", help="print one JSON object")
     verify_cmd = commands.add_parser("verify", help="check exactly whether a route covers")
     verify_cmd.add_argument("polygon_file", help="polygon JSON or GeoJSON file, '-' for stdin")

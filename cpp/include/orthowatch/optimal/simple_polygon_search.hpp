@@ -19,9 +19,10 @@
 // - If no grid route with fewer segments covers, and none with the incumbent's segments is
 //   exactly shorter, the incumbent is optimal too (Lemma 11b: the grid holds an optimum).
 //
-// Cost: exponential in the route's bends; every state reached is a step, and the grid's
-// precomputation costs one step per 64 cell tests. At `max_steps` it stops with
-// step_limit_error.
+// Cost: exponential in the route's bends. Every state reached is a step, and so are every 64
+// atoms its packing looks at, every 64 words of the atom sets its moves write, and every cell
+// and 64 cell tests of the grid's precomputation: the steps bound the time on large grids too.
+// At `max_steps` it stops with step_limit_error.
 #pragma once
 
 #include <algorithm>
@@ -47,7 +48,8 @@
 namespace orthowatch {
 
 namespace optimal {
-// The most steps (states reached; 64 cell tests of the grid's precomputation) of one search.
+// The most steps (states reached; 64 atoms packed or words of atom sets written; cells and 64
+// cell tests of the grid's precomputation) of one search.
 inline constexpr std::size_t simple_polygon_search_max_steps = std::size_t{1} << 21;
 // The steps algorithm "auto" gives it before it returns the heuristic's route instead: a few
 // tens of milliseconds.
@@ -60,7 +62,8 @@ inline constexpr step_limited_programme simple_polygon_search_limit{
     "for a polygon monotone in neither direction runs an exhaustive search over the routes on "
     "its grid",
     "docs/theory/simple-polygon-search.md", "Theorem 11",
-    "states reached, 64 cell tests of the grid", "or a smaller polygon"};
+    "states reached, 64 atoms or words of atom sets, cells or 64 cell tests of the grid",
+    "or a smaller polygon"};
 
 // Headings: +x, -x, +y, -y; `none` before the first segment.
 enum heading : int { east = 0, west = 1, north = 2, south = 3, none = 4 };
@@ -95,13 +98,17 @@ class chord_reach {
             distance[to] = distance[queue[q]] + 1;
             queue.push_back(to);
           }
+      // Each chord into the row of its distance (the last row holds every chord reached at
+      // all, so that reach() may clamp t to it), then every row into the next.
+      std::uint64_t* rows = &reach_[from * depth_ * w];
       for (std::size_t to = 0; to < c; ++to) {
         if (distance[to] == no_chord) continue;
         const std::uint64_t* seen = g.seen_by_chord(to);
-        // the last row holds every chord reached at all, so that reach() may clamp t to it
-        for (std::size_t t = std::min(distance[to], depth_ - 1); t < depth_; ++t)
-          for (std::size_t k = 0; k < w; ++k) reach_[(from * depth_ + t) * w + k] |= seen[k];
+        std::uint64_t* row = rows + std::min(distance[to], depth_ - 1) * w;
+        for (std::size_t k = 0; k < w; ++k) row[k] |= seen[k];
       }
+      for (std::size_t t = 1; t < depth_; ++t)
+        for (std::size_t k = 0; k < w; ++k) rows[t * w + k] |= rows[(t - 1) * w + k];
     }
     sort_witnesses();
   }
@@ -225,6 +232,7 @@ class grid_route_search {
     }
     if (best_length_ && compare(length, *best_length_) >= 0) return true;
     if (chord != no_chord && !could_see_all(seen, chord, left)) return false;
+    budget_.spend(g_.atoms() / 64);  // the packing looks at every atom
     if (reach_.packing(seen, left, used_) > left) return false;
     std::string key;
     if (heading != none) {
@@ -232,6 +240,7 @@ class grid_route_search {
       if (dead_.count(key)) return false;
     }
     std::vector<move> moves = moves_from(i, j, heading, seen);
+    budget_.spend(moves.size() * g_.words() / 64);  // the bitsets written: time on large grids
     bool alive = false;
     for (const move& m : moves) {
       exact_sum longer = length;
@@ -287,10 +296,10 @@ class grid_route_search {
 
   std::string state_key(std::size_t i, std::size_t j, int heading, std::size_t left,
                         const std::uint64_t* seen) const {
-    std::string key(sizeof(std::uint64_t) * (g_.words() + 1), '\0');
-    const std::uint64_t head = ((static_cast<std::uint64_t>(g_.point_index(i, j)) * 5 +
-                                 static_cast<std::uint64_t>(heading)) << 16) | left;
-    std::memcpy(&key[0], &head, sizeof head);
+    const std::uint64_t head[3] = {g_.point_index(i, j), static_cast<std::uint64_t>(heading),
+                                   left};
+    std::string key(sizeof head + sizeof(std::uint64_t) * g_.words(), '\0');
+    std::memcpy(&key[0], head, sizeof head);
     std::memcpy(&key[sizeof head], seen, sizeof(std::uint64_t) * g_.words());
     return key;
   }

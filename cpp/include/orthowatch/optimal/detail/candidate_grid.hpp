@@ -54,14 +54,14 @@ inline std::size_t saturated_product(std::size_t a, std::size_t b) {
 class candidate_grid {
  public:
   // Throws step_limit_error (through `budget`) when building the grid would take more steps
-  // than are left; one step is 64 cell tests.
+  // than are left, before any of it is built: a step per cell, and per 64 cell tests.
   candidate_grid(const ring& r, std::optional<point> start, visibility model,
                  step_budget& budget)
       : xs_(coordinates(r, start, true)), ys_(coordinates(r, start, false)) {
     const std::size_t points = saturated_product(xs_.size(), ys_.size());
     const std::size_t cells = saturated_product(xs_.size() - 1, ys_.size() - 1);
-    budget.spend(1 + (model == visibility::rect ? saturated_product(points, cells)
-                                                : saturated_product(cells, 4)) / 64);
+    budget.spend(cells);  // marking and tracing: a few words per cell
+    if (model == visibility::rect) budget.spend(saturated_product(points, cells) / 64);
     mark_inside_cells(r);
     trace_chords();
     budget.spend(1 + seen_work() / 64);

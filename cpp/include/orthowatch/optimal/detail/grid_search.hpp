@@ -23,6 +23,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cassert>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -54,7 +55,9 @@ struct start_grid {
   std::vector<std::size_t> slab_left, slab_right;   // per grid x (where such a slab exists)
   std::vector<std::size_t> run_lo, run_hi;          // per gap (x[i], x[i + 1])
 
+  // Precondition: the start's x lies in the slabs' x-range (a start in P has it).
   start_grid(const slabs& s, point start) {
+    assert(s.x.front() <= start.x && start.x <= s.x.back());
     x = s.x;
     x.push_back(start.x);
     std::sort(x.begin(), x.end());

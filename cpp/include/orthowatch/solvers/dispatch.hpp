@@ -162,11 +162,16 @@ inline solution monotone_optimal_solution(const double* xy, std::size_t n,
   return {std::move(in_y.found), orientation::y, optimal, in_y.row};
 }
 
+// Whose step limit a search runs under when the caller sets none: the row's default (algorithm
+// "optimal") or its auto_max_steps (algorithm "auto").
+enum class search_limit { optimal, automatic };
+
 // The search over every route on the grid (a polygon monotone in neither direction), on the
-// caller's own polygon, from `incumbent` when one is known. The search checks
-// that the start is in P.
+// caller's own polygon, from `incumbent` when one is known. The search checks that the start
+// is in P.
 inline solution searched_solution(const double* xy, std::size_t n, const solve_options& options,
-                                  const route* incumbent = nullptr) {
+                                  const route* incumbent = nullptr,
+                                  search_limit limits = search_limit::optimal) {
   const ring r = ring::from_xy(xy, n);
   check_simple(r);
   frame_input in(r, options.start, options.model);
@@ -174,9 +179,9 @@ inline solution searched_solution(const double* xy, std::size_t n, const solve_o
   for (const solver_case& row : solver_table()) {
     if (row.method != algorithm::optimal || !takes_model(row.model, options.model)) continue;
     if (!row_allowed(row, rows_allowed::any_simple)) continue;
-    const std::size_t automatic = row.auto_max_steps ? row.auto_max_steps : row.default_max_steps;
-    const std::size_t limit = options.max_steps.value_or(incumbent ? automatic
-                                                                   : row.default_max_steps);
+    const bool automatic = limits == search_limit::automatic && row.auto_max_steps != 0;
+    const std::size_t limit =
+        options.max_steps.value_or(automatic ? row.auto_max_steps : row.default_max_steps);
     if (std::optional<route> found = row.run(in, limit))
       return {std::move(*found), orientation::x, algorithm::optimal, &row};
   }
@@ -228,11 +233,10 @@ inline solution heuristic_solution(const double* xy, std::size_t n, const solve_
 
 // Solves for `n` vertices given as interleaved x, y doubles, reading the memory only.
 // automatic: optimal when P is monotone in a frame that `options.frame` allows, else the
-// heuristic's route, replaced by the search's optimum when the search
-// finishes within the table's auto_max_steps; when an exact programme stops at its step limit,
-// the heuristic (the paper's route for path polygons above heuristic::simplify_max_vertices
-// vertices). It fails only on input that is not a simple orthogonal polygon, or a start
-// outside P.
+// heuristic's route, replaced by the search's optimum when the search finishes within the
+// table's auto_max_steps; when an exact programme stops at its step limit, the heuristic (the
+// paper's route for path polygons above heuristic::simplify_max_vertices vertices). It fails
+// only on input that is not a simple orthogonal polygon, or a start outside P.
 inline solution dispatch(const double* xy, std::size_t n, const solve_options& options) {
   switch (options.method) {
     case algorithm::paper: return detail::paper_solution(xy, n, options);
@@ -250,7 +254,8 @@ inline solution dispatch(const double* xy, std::size_t n, const solve_options& o
   }
   solution best = detail::heuristic_solution(xy, n, options, simplify);
   try {
-    return detail::searched_solution(xy, n, options, &best.found);
+    return detail::searched_solution(xy, n, options, &best.found,
+                                     detail::search_limit::automatic);
   } catch (const step_limit_error&) {
     return best;  // the search did not finish in auto's steps
   }

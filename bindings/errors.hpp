@@ -40,6 +40,7 @@ inline void translate_errors(std::exception_ptr p) {
     attrs["vertex"] = e.vertex() == orthowatch::invalid_polygon_error::no_vertex
                           ? py::object(py::none())
                           : py::object(py::int_(e.vertex()));
+    attrs["ring"] = py::int_(e.ring());
     const char* cls = "InvalidPolygonError";
     if (dynamic_cast<const orthowatch::not_monotone_error*>(&e)) cls = "NotMonotoneError";
     if (dynamic_cast<const orthowatch::not_path_polygon_error*>(&e)) cls = "NotPathPolygonError";

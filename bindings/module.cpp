@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // orthowatch._core — pybind11 bindings over the public C++ API (orthowatch.hpp); they only
-// convert. Vertex arrays reach C++ as a pointer into the caller's numpy buffer (float64,
-// C-contiguous: no copy at all), and the GIL is released while the core runs.
+// convert. Vertex arrays (the outer ring, and a list of holes) reach C++ as pointers into the
+// caller's numpy buffers (float64, C-contiguous: no copy at all), and the GIL is released while
+// the core runs.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -18,13 +19,15 @@
 #include <orthowatch/orthowatch.hpp>
 
 #include "errors.hpp"
+#include "polygon_arrays.hpp"
 
 namespace py = pybind11;
 using orthowatch_bindings::interleaved_xy;
+using orthowatch_bindings::polygon_of;
+using orthowatch_bindings::vertex_array;
+using hole_arrays = std::vector<vertex_array>;
 
 namespace {
-
-using vertex_array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 // The route's points as an (n, 2) float64 array that owns the route's own buffer (no copy: on
 // large routes a fresh array costs a pass and page faults). orthowatch::point is two doubles.
@@ -46,21 +49,21 @@ py::array_t<double> points_array(orthowatch::route&& r) {
 py::tuple solve(const vertex_array& vertices, const std::string& visibility,
                 const std::string& algorithm,
                 const std::optional<std::tuple<double, double>>& start,
-                const std::string& orientation, std::optional<std::uint64_t> max_steps) {
-  const double* xy = interleaved_xy(vertices, "vertices");
+                const std::string& orientation, std::optional<std::uint64_t> max_steps,
+                const hole_arrays& holes) {
+  const orthowatch::polygon_view polygon = polygon_of(vertices, holes);
   orthowatch::solve_options options;
   options.frame = orthowatch::parse_orientation(orientation);
   options.model = orthowatch::parse_visibility(visibility);
   options.method = orthowatch::parse_algorithm(algorithm);
   if (start) options.start = orthowatch::point{std::get<0>(*start), std::get<1>(*start)};
   if (max_steps) options.max_steps = static_cast<std::size_t>(*max_steps);
-  const auto n = static_cast<std::size_t>(vertices.shape(0));
   orthowatch::solution found;
   double seconds;
   {
     py::gil_scoped_release no_gil;
     const auto t0 = std::chrono::steady_clock::now();
-    found = orthowatch::solve_detailed(xy, n, options);
+    found = orthowatch::solve_detailed(polygon, options);
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   orthowatch::route& r = found.found;
@@ -73,38 +76,40 @@ py::tuple solve(const vertex_array& vertices, const std::string& visibility,
 }
 
 std::size_t bends_lower_bound(const vertex_array& vertices,
-                              const std::optional<std::tuple<double, double>>& start) {
-  const double* xy = interleaved_xy(vertices, "vertices");
-  const auto n = static_cast<std::size_t>(vertices.shape(0));
+                              const std::optional<std::tuple<double, double>>& start,
+                              const hole_arrays& holes) {
+  const orthowatch::polygon_view polygon = polygon_of(vertices, holes);
   std::optional<orthowatch::point> s;
   if (start) s = orthowatch::point{std::get<0>(*start), std::get<1>(*start)};
   py::gil_scoped_release no_gil;
-  return orthowatch::bends_lower_bound(xy, n, s);
+  return orthowatch::bends_lower_bound(polygon, s);
 }
 
-void validate(const vertex_array& vertices, bool x_monotone) {
-  const double* xy = interleaved_xy(vertices, "vertices");
-  const auto n = static_cast<std::size_t>(vertices.shape(0));
+void validate(const vertex_array& vertices, bool x_monotone, const hole_arrays& holes) {
+  const orthowatch::polygon_view polygon = polygon_of(vertices, holes);
   py::gil_scoped_release no_gil;
-  orthowatch::validate(xy, n,
-                       x_monotone ? orthowatch::polygon_class::x_monotone
-                                  : orthowatch::polygon_class::x_monotone_or_path_polygon);
+  orthowatch::validate(polygon, x_monotone ? orthowatch::polygon_class::x_monotone
+                                           : orthowatch::polygon_class::simple);
 }
 
 // The vertical decomposition of a simple orthogonal polygon: cells as an (m, 4) array of
 // x_left, x_right, y_bottom, y_top; for each cell the indices of its right neighbours; the cells
 // in dual-path order (None if the polygon is not a path polygon); and why not (message, vertex).
-py::tuple decompose(const vertex_array& vertices) {
-  const double* xy = interleaved_xy(vertices, "vertices");
-  const auto n = static_cast<std::size_t>(vertices.shape(0));
+py::tuple decompose(const vertex_array& vertices, const hole_arrays& holes) {
+  const orthowatch::polygon_view polygon = polygon_of(vertices, holes);
   std::optional<orthowatch::decomposition> d;
   {
     py::gil_scoped_release no_gil;
-    d.emplace(orthowatch::decompose(xy, n));
+    d.emplace(orthowatch::decompose(polygon));
   }
   const auto& cells = d->vertical.cells();
   py::object why = py::none();
-  if (d->not_path) why = py::make_tuple(d->not_path->what(), d->not_path->vertex());
+  if (d->not_path) {
+    const std::size_t v = d->not_path->vertex();
+    why = py::make_tuple(d->not_path->what(), v == orthowatch::invalid_polygon_error::no_vertex
+                                                  ? py::object(py::none())
+                                                  : py::object(py::int_(v)));
+  }
   py::array_t<double> out({static_cast<py::ssize_t>(cells.size()), py::ssize_t{4}});
   auto m = out.mutable_unchecked<2>();
   py::list right;
@@ -120,15 +125,14 @@ py::tuple decompose(const vertex_array& vertices) {
 
 // The CGAL-free exact coverage test that algorithm="heuristic" relies on.
 bool covers(const vertex_array& vertices, const vertex_array& route,
-            const std::string& visibility) {
-  const double* xy = interleaved_xy(vertices, "vertices");
+            const std::string& visibility, const hole_arrays& holes) {
+  const orthowatch::polygon_view polygon = polygon_of(vertices, holes);
   const double* route_xy = interleaved_xy(route, "route");
   const auto model = orthowatch::parse_visibility(visibility);
-  const auto n = static_cast<std::size_t>(vertices.shape(0));
   std::vector<orthowatch::point> pts(static_cast<std::size_t>(route.shape(0)));
   for (std::size_t i = 0; i < pts.size(); ++i) pts[i] = {route_xy[2 * i], route_xy[2 * i + 1]};
   py::gil_scoped_release no_gil;
-  return orthowatch::covers(xy, n, pts.data(), pts.size(), model);
+  return orthowatch::covers(polygon, pts.data(), pts.size(), model);
 }
 
 // The solver table, a dict per row (orthowatch.solver_table()).
@@ -164,18 +168,21 @@ PYBIND11_MODULE(_core, m) {
   m.attr("version") = orthowatch::version;
   m.def("solve", &solve, py::arg("vertices"), py::arg("visibility"), py::arg("algorithm"),
         py::arg("start") = py::none(), py::arg("orientation") = "auto",
-        py::arg("max_steps") = py::none(),
-        "Solve for an (n, 2) float64 vertex array; returns (points, bends, length, frame, "
-        "algorithm, seconds in the core, solver, proven optimal).");
+        py::arg("max_steps") = py::none(), py::arg("holes") = hole_arrays{},
+        "Solve for an (n, 2) float64 vertex array and (m, 2) hole arrays; returns (points, "
+        "bends, length, frame, algorithm, seconds in the core, solver, proven optimal).");
   m.def("bends_lower_bound", &bends_lower_bound, py::arg("vertices"),
-        py::arg("start") = py::none(),
+        py::arg("start") = py::none(), py::arg("holes") = hole_arrays{},
         "A lower bound on the bends of every covering route (from start), in both models.");
   m.def("validate", &validate, py::arg("vertices"), py::arg("x_monotone"),
-        "Raise the error solve would raise for these vertices (x_monotone) or that any simple "
-        "orthogonal polygon check raises.");
+        py::arg("holes") = hole_arrays{},
+        "Raise the error solve would raise for these vertices (x_monotone) or that the check "
+        "of any orthogonal polygon (holes allowed) raises.");
   m.def("covers", &covers, py::arg("vertices"), py::arg("route"), py::arg("visibility"),
+        py::arg("holes") = hole_arrays{},
         "Exact coverage test without CGAL (the one algorithm='heuristic' uses).");
   m.def("vertical_decomposition", &decompose, py::arg("vertices"),
+        py::arg("holes") = hole_arrays{},
         "Cells (m, 4) = x_left, x_right, y_bottom, y_top, right neighbours, dual-path order or "
         "None, and (message, vertex) when not a path polygon.");
   m.def("solver_table", &solver_table, "The solver table, a dict per row, in dispatch order.");

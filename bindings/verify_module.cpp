@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "errors.hpp"
+#include "polygon_arrays.hpp"
 
 #ifndef ORTHOWATCH_NO_CGAL
 #include <CGAL/Polygon_2_algorithms.h>
@@ -21,7 +22,8 @@ namespace py = pybind11;
 
 namespace {
 
-using coordinate_array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using coordinate_array = orthowatch_bindings::vertex_array;
+using hole_arrays = std::vector<coordinate_array>;
 
 using orthowatch_bindings::interleaved_xy;
 
@@ -33,7 +35,7 @@ using orthowatch_bindings::interleaved_xy;
       "unavailable; rebuild with Debian's libcgal-dev installed");
 }
 py::tuple verify(const coordinate_array&, const coordinate_array&, const std::string&,
-                 std::size_t) {
+                 std::size_t, const hole_arrays&) {
   unavailable();
 }
 bool cgal_is_simple(const coordinate_array&) { unavailable(); }
@@ -59,19 +61,19 @@ py::array_t<double> ring_array(const orthowatch::cgal::polygon& poly) {
 
 // Returns (covers, [[outer, hole, ...], ...], area as "p/q", witness as ("p/q", "p/q") or None).
 py::tuple verify(const coordinate_array& polygon, const coordinate_array& route,
-                 const std::string& visibility, std::size_t cells_per_strip) {
-  const double* pxy = interleaved_xy(polygon, "polygon vertices");
+                 const std::string& visibility, std::size_t cells_per_strip,
+                 const hole_arrays& holes) {
+  const orthowatch::polygon_view view = orthowatch_bindings::polygon_of(polygon, holes);
   const double* rxy = interleaved_xy(route, "route points");
-  const auto n = static_cast<std::size_t>(polygon.shape(0));
   const auto k = static_cast<std::size_t>(route.shape(0));
   const orthowatch::visibility model = orthowatch::parse_visibility(visibility);
   orthowatch::coverage result;
   {
     py::gil_scoped_release no_gil;
-    const orthowatch::ring r = orthowatch::simple_orthogonal_ring(pxy, n);
+    const orthowatch::polygon p = orthowatch::valid_polygon(view);
     std::vector<orthowatch::point> pts(k);
     for (std::size_t i = 0; i < k; ++i) pts[i] = {rxy[2 * i], rxy[2 * i + 1]};
-    result = orthowatch::verify(r, pts, model, cells_per_strip);
+    result = orthowatch::verify(p, pts, model, cells_per_strip);
   }
   py::list pieces;
   for (const auto& piece : result.uncovered) {
@@ -114,7 +116,7 @@ PYBIND11_MODULE(_verify, m) {
   py::register_exception_translator(&orthowatch_bindings::translate_errors);
   m.attr("available") = available;
   m.def("verify", &verify, py::arg("polygon"), py::arg("route"), py::arg("visibility"),
-        py::arg("cells_per_strip") = 64,
+        py::arg("cells_per_strip") = 64, py::arg("holes") = hole_arrays{},
         "Exact coverage check: (covers, uncovered rings, area 'p/q', witness or None). "
         "cells_per_strip sizes the strips the work is split into (the answer does not depend "
         "on it).");

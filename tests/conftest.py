@@ -38,9 +38,10 @@ def verify_every_route(monkeypatch):
 
     def solve_and_verify(polygon, **options):
         route = solve(polygon, **options)
-        vertices = orthowatch.as_vertex_array(polygon)
-        if len(vertices) <= VERIFY_LIMIT:
-            coverage = orthowatch.verify(vertices, route, visibility=route.visibility)
+        rings = orthowatch.as_rings(polygon)
+        if sum(map(len, rings)) <= VERIFY_LIMIT:
+            coverage = orthowatch.verify({"vertices": rings[0], "holes": rings[1:]}, route,
+                                         visibility=route.visibility)
             assert coverage.covers, (
                 f"solve returned a route that does not cover: witness {coverage.witness}, "
                 f"options {options}"

@@ -35,6 +35,7 @@ from ._errors import (
 )
 from ._decompose import Decomposition, decompose
 from ._generate import generate
+from ._rings import as_rings
 from ._verify_api import Coverage, as_route_array, verify
 
 # The version's one source is project(orthowatch VERSION ...) in CMakeLists.txt: the compiled
@@ -56,6 +57,7 @@ __all__ = [
     "OrthowatchError",
     "Route",
     "StepLimitError",
+    "as_rings",
     "as_route_array",
     "as_vertex_array",
     "bends_lower_bound",

@@ -8,7 +8,8 @@ from typing import Any, Dict, List, Literal, Mapping, Optional, Sequence, Tuple,
 import numpy as np
 
 from . import _core
-from ._errors import InvalidArgumentError, InvalidPolygonError, InvalidStartError
+from ._errors import InvalidArgumentError, InvalidStartError
+from ._rings import as_rings, exact_float64
 
 VISIBILITY_MODELS = ("rect", "axis")
 ALGORITHMS = ("auto", "paper", "heuristic", "optimal")
@@ -17,9 +18,6 @@ ORIENTATIONS = ("auto", "x", "y")
 Visibility = Literal["rect", "axis"]
 Algorithm = Literal["auto", "paper", "heuristic", "optimal"]
 Orientation = Literal["auto", "x", "y"]
-
-# Largest magnitude below which every integer is a double; beyond it a coordinate would change.
-_EXACT_INT_LIMIT = 2**53
 
 PolygonLike = Union[np.ndarray, Sequence[Sequence[float]], Mapping[str, Any], Any]
 
@@ -64,7 +62,7 @@ class Route:
     orientation: str = "x"
     solver: str = ""
     proven_optimal: bool = False
-    _polygon: Optional[np.ndarray] = field(default=None, repr=False, compare=False)
+    _polygon: Optional[List[np.ndarray]] = field(default=None, repr=False, compare=False)
     _start: Optional[Tuple[float, float]] = field(default=None, repr=False, compare=False)
     _lower: List[int] = field(default_factory=list, repr=False, compare=False)
 
@@ -75,7 +73,8 @@ class Route:
         if not self._lower:
             if self._polygon is None:
                 raise InvalidArgumentError("this Route was built without its polygon")
-            self._lower.append(int(_core.bends_lower_bound(self._polygon, self._start)))
+            outer, *holes = self._polygon
+            self._lower.append(int(_core.bends_lower_bound(outer, self._start, holes)))
         return self._lower[0]
 
     @property
@@ -95,87 +94,14 @@ class Route:
         )
 
 
-def _ring_from_mapping(obj: Mapping[str, Any]) -> Any:
-    """The exterior ring of a GeoJSON-like Polygon/Feature, or the ``vertices`` of our format."""
-    if "vertices" in obj:
-        return obj["vertices"]
-    kind = obj.get("type")
-    if kind == "Feature":
-        geometry = obj.get("geometry")
-        if not isinstance(geometry, Mapping):
-            raise InvalidArgumentError("GeoJSON Feature has no geometry")
-        return _ring_from_mapping(geometry)
-    if kind == "Polygon":
-        rings = obj.get("coordinates")
-        if not isinstance(rings, (list, tuple)) or not rings:
-            raise InvalidArgumentError("GeoJSON Polygon 'coordinates' must be a non-empty list of rings")
-        if not all(isinstance(ring, (list, tuple)) for ring in rings):
-            raise InvalidArgumentError("GeoJSON Polygon 'coordinates' must be a list of rings")
-        if len(rings) > 1:
-            raise InvalidPolygonError(
-                f"polygon has {len(rings) - 1} hole(s); orthowatch needs a simple polygon",
-                defect="holes",
-            )
-        return rings[0]
-    raise InvalidArgumentError(
-        f"expected a GeoJSON Polygon or Feature, or a mapping with 'vertices'; got type {kind!r}"
-    )
-
-
-def _not_representable(value: Any) -> InvalidArgumentError:
-    return InvalidArgumentError(f"coordinate {value!r} is not exactly representable as a double")
-
-
-def _exact_from_objects(arr: np.ndarray) -> np.ndarray:
-    """Python numbers (ints of any size, floats, Fractions, Decimals...) to float64, exactly."""
-    out = np.empty(arr.shape, dtype=np.float64)
-    flat_out = out.reshape(-1)
-    for i, value in enumerate(arr.reshape(-1)):
-        if isinstance(value, (bool, np.bool_)):
-            raise InvalidArgumentError(f"coordinate {value!r} is a boolean, not a number")
-        try:
-            as_float = float(value)
-        except (TypeError, ValueError, OverflowError):
-            if isinstance(value, (int, np.integer)):
-                raise _not_representable(value) from None
-            raise InvalidArgumentError(f"coordinate {value!r} is not a number") from None
-        # Python compares int/Fraction/Decimal with float exactly; NaN is left to the core.
-        if as_float == as_float and as_float != value:
-            raise _not_representable(value)
-        flat_out[i] = as_float
-    return out
-
-
-def _exact_float64(arr: np.ndarray) -> np.ndarray:
-    """Converts coordinates to float64, refusing any value the conversion would change."""
-    kind = arr.dtype.kind
-    if kind == "f":
-        if arr.dtype.itemsize <= 8:  # float16/32/64 widen exactly
-            return arr.astype(np.float64, copy=False)
-        out = arr.astype(np.float64)  # long double: check that nothing was rounded
-        changed = (out.astype(arr.dtype) != arr) & ~np.isnan(arr)
-        if changed.any():
-            raise _not_representable(arr[changed][0])
-        return out
-    if kind in "iu":
-        out = arr.astype(np.float64)
-        big = (arr > _EXACT_INT_LIMIT) | (arr < -_EXACT_INT_LIMIT)
-        for value in arr[big]:  # rare: only integers beyond 2**53 need an exact look
-            if int(float(int(value))) != int(value):
-                raise _not_representable(int(value))
-        return out
-    if kind == "O":
-        return _exact_from_objects(arr)
-    raise InvalidArgumentError(f"coordinates must be numbers, got dtype {arr.dtype}")
-
-
 def as_vertex_array(polygon: PolygonLike) -> np.ndarray:
-    """The polygon's vertices as a C-contiguous (n, 2) float64 array.
+    """The vertices of a polygon without holes as a C-contiguous (n, 2) float64 array.
 
     Accepts an (n, 2) array-like, a shapely Polygon, any object with ``__geo_interface__``, or a
     GeoJSON-like mapping (Polygon, Feature, or ``{"vertices": ...}``). A C-contiguous float64
     array is returned as is, without a copy. Values that a double cannot hold exactly are
-    refused (InvalidArgumentError), never rounded.
+    refused (InvalidArgumentError), never rounded. A polygon with holes is refused too (one
+    array cannot hold them): :func:`as_rings` returns every ring.
 
     Examples
     --------
@@ -187,19 +113,12 @@ def as_vertex_array(polygon: PolygonLike) -> np.ndarray:
     ...
     orthowatch._errors.InvalidArgumentError: coordinate 9007199254740993 is not exactly representable as a double
     """
-    if hasattr(polygon, "__geo_interface__") and not isinstance(polygon, np.ndarray):
-        polygon = polygon.__geo_interface__
-    if isinstance(polygon, Mapping):
-        polygon = _ring_from_mapping(polygon)
-    try:
-        # Sequences go through Python objects so that numpy cannot round a big int mixed
-        # with floats before we look at it.
-        arr = polygon if isinstance(polygon, np.ndarray) else np.asarray(polygon, dtype=object)
-    except (TypeError, ValueError) as exc:
-        raise InvalidArgumentError(f"cannot read vertices: {exc}") from None
-    if arr.ndim != 2 or arr.shape[1] != 2:
-        raise InvalidArgumentError(f"vertices must have shape (n, 2), got {arr.shape}")
-    return np.ascontiguousarray(_exact_float64(arr))
+    rings = as_rings(polygon)
+    if len(rings) > 1:
+        raise InvalidArgumentError(
+            f"polygon has {len(rings) - 1} hole(s), which one vertex array cannot hold; "
+            "use orthowatch.as_rings")
+    return rings[0]
 
 
 def _check_option(name: str, value: str, allowed: Tuple[str, ...]) -> None:
@@ -210,7 +129,7 @@ def _check_option(name: str, value: str, allowed: Tuple[str, ...]) -> None:
 def _start_tuple(start: Optional[Sequence[float]]) -> Optional[Tuple[float, float]]:
     if start is None:
         return None
-    coords = _exact_float64(np.asarray(start, dtype=object).reshape(-1))
+    coords = exact_float64(np.asarray(start, dtype=object).reshape(-1))
     if coords.shape != (2,):
         raise InvalidStartError(f"start must be a point (x, y), got {start!r}")
     return float(coords[0]), float(coords[1])
@@ -335,14 +254,15 @@ def solve(
     _check_option("algorithm", algorithm, ALGORITHMS)
     _check_option("orientation", orientation, ORIENTATIONS)
     steps = _checked_max_steps(max_steps, algorithm)
-    vertices = as_vertex_array(polygon)
+    outer, *holes = as_rings(polygon)
     start_point = _start_tuple(start)
     points, bends, length, frame, used, _, solver, proven = _core.solve(
-        vertices, visibility, algorithm, start_point, orientation, steps
+        outer, visibility, algorithm, start_point, orientation, steps, holes
     )
     points.setflags(write=False)
     # A copy, so that the bound computed later is the bound of the polygon solved now.
-    polygon_copy = None if proven else np.array(vertices, dtype=np.float64, order="C")
+    polygon_copy = None if proven else [np.array(r, dtype=np.float64, order="C")
+                                        for r in (outer, *holes)]
     return Route(
         points, int(bends), float(length), visibility, used, frame, solver, bool(proven),
         polygon_copy, start_point,
@@ -374,4 +294,5 @@ def bends_lower_bound(polygon: PolygonLike, start: Optional[Sequence[float]] = N
     >>> orthowatch.bends_lower_bound(rooms) <= orthowatch.solve(rooms).bends
     True
     """
-    return int(_core.bends_lower_bound(as_vertex_array(polygon), _start_tuple(start)))
+    outer, *holes = as_rings(polygon)
+    return int(_core.bends_lower_bound(outer, _start_tuple(start), holes))

@@ -1,11 +1,13 @@
 """Type stubs for the compiled module orthowatch._core."""
 
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 import numpy.typing as npt
 
 version: str
+
+Holes = Sequence[npt.NDArray[np.float64]]
 
 def solve(
     vertices: npt.NDArray[np.float64],
@@ -14,17 +16,27 @@ def solve(
     start: Optional[Tuple[float, float]] = None,
     orientation: str = "auto",
     max_steps: Optional[int] = None,
+    holes: Holes = ...,
 ) -> Tuple[npt.NDArray[np.float64], int, float, str, str, float, str, bool]: ...
 def bends_lower_bound(
-    vertices: npt.NDArray[np.float64], start: Optional[Tuple[float, float]] = None
+    vertices: npt.NDArray[np.float64],
+    start: Optional[Tuple[float, float]] = None,
+    holes: Holes = ...,
 ) -> int: ...
 def covers(
-    vertices: npt.NDArray[np.float64], route: npt.NDArray[np.float64], visibility: str
+    vertices: npt.NDArray[np.float64],
+    route: npt.NDArray[np.float64],
+    visibility: str,
+    holes: Holes = ...,
 ) -> bool: ...
-def validate(vertices: npt.NDArray[np.float64], x_monotone: bool) -> None: ...
+def validate(vertices: npt.NDArray[np.float64], x_monotone: bool, holes: Holes = ...) -> None: ...
 def vertical_decomposition(
     vertices: npt.NDArray[np.float64],
+    holes: Holes = ...,
 ) -> Tuple[
-    npt.NDArray[np.float64], List[List[int]], Optional[List[int]], Optional[Tuple[str, int]]
+    npt.NDArray[np.float64],
+    List[List[int]],
+    Optional[List[int]],
+    Optional[Tuple[str, Optional[int]]],
 ]: ...
 def solver_table() -> List[Dict[str, Any]]: ...

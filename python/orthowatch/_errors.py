@@ -10,22 +10,26 @@ class OrthowatchError(Exception):
 
 
 class InvalidPolygonError(OrthowatchError, ValueError):
-    """The input is not a simple orthogonal polygon (or not one the algorithm accepts).
+    """The input is not a valid orthogonal polygon (or not one the algorithm accepts).
 
-    ``defect`` names what is wrong (``"self_intersection"``, ``"not_axis_parallel"``, ...) and
-    ``vertex`` is the index of the offending vertex in the caller's input (None when no single
-    vertex is to blame).
+    ``defect`` names what is wrong (``"self_intersection"``, ``"not_axis_parallel"``,
+    ``"rings_touch"``, ``"hole_outside"``, ``"multiple_pieces"``, ...), ``ring`` the ring it is
+    in (0 the outer ring, k the k-th hole, as in a GeoJSON Polygon's coordinates) and
+    ``vertex`` the index of the offending vertex in that ring of the caller's input (None when
+    no single vertex is to blame).
     """
 
     defect: Optional[str] = None
     vertex: Optional[int] = None
+    ring: int = 0
 
     def __init__(self, message: str, *, defect: Optional[str] = None,
-                 vertex: Optional[int] = None) -> None:
+                 vertex: Optional[int] = None, ring: int = 0) -> None:
         super().__init__(message)
         if defect is not None:
             self.defect = defect
         self.vertex = vertex
+        self.ring = ring
 
 
 class NotMonotoneError(InvalidPolygonError):

@@ -1,13 +1,14 @@
 """``python -m orthowatch.bench --plans FILE_OR_DIR``: orthowatch over a collection of floor plans.
 
 FILE_OR_DIR is a JSON file (optionally gzipped) holding a list of plans ``{"name": ...,
-"vertices": [[x, y], ...], "holes": [...]}`` (the shared office plans' format), or one polygon
-in any form the CLI reads, or a folder of such ``.json`` / ``.geojson`` files. Per plan it
-prints the vertices, the route's bends, ``Route.bends_lower_bound``, whether the route is
-proven optimal, the solve time, the bound's time, and whether ``orthowatch.verify`` accepts the
-route; then the summary: the count, median and maximum solve time, total bends against total
-lower bound, and the share proven optimal. Plans with holes are counted and skipped (holes are
-issue 21). On a terminal a progress line runs on stderr.
+"vertices": [[x, y], ...], "holes": [...]}`` (the shared office plans' format; "name" and
+"group" are the plan's labels, the rest its polygon), or one polygon in any form the CLI reads,
+or a folder of such ``.json`` / ``.geojson`` files. Per plan it prints the vertices (all rings),
+the holes, the route's bends, ``Route.bends_lower_bound``, whether the route is proven optimal,
+the solve time, the bound's time, the verification's time, and whether ``orthowatch.verify``
+accepts the route; then a summary for the plans without holes, one for those with holes, and
+one for all: the count, median and maximum solve time, total bends against total lower bound,
+the share proven optimal and the share verified. On a terminal a progress line runs on stderr.
 """
 
 from __future__ import annotations
@@ -21,11 +22,15 @@ from typing import Any, Dict, Iterator, List, Tuple
 
 import numpy as np
 
-from ._api import as_vertex_array, solve
+from ._api import solve
+from ._rings import as_rings
 from ._verify_api import verify
 
-HEADER = (f"{'plan':<24} {'n':>6} {'bends':>6} {'lower':>6} {'optimal':>7} {'solve ms':>9} "
-          f"{'bound ms':>9} {'verifies':>8}")
+HEADER = (f"{'plan':<24} {'n':>6} {'holes':>5} {'bends':>6} {'lower':>6} {'optimal':>7} "
+          f"{'solve ms':>9} {'bound ms':>9} {'verify ms':>9} {'verifies':>8}")
+
+# The labels a plan of the shared collection carries beside its polygon.
+_LABELS = ("name", "group")
 
 
 def _load(path: Path) -> Any:
@@ -48,26 +53,17 @@ def plans(source: str) -> Iterator[Tuple[str, Any]]:
             yield path.stem, data
 
 
-def _has_holes(plan: Any) -> bool:
-    if isinstance(plan, dict):
-        if plan.get("holes"):
-            return True
-        geometry = plan.get("geometry", plan)
-        if isinstance(geometry, dict) and geometry.get("type") == "Polygon":
-            return len(geometry.get("coordinates", [])) > 1
-    return False
-
-
 def _polygon(plan: Any) -> Any:
+    """The plan's polygon: the plan itself, without the collection's labels."""
     if isinstance(plan, dict) and "vertices" in plan:
-        return np.asarray(plan["vertices"], dtype=np.float64)
+        return {k: v for k, v in plan.items() if k not in _LABELS}
     return plan
 
 
 def _row(name: str, m: Dict[str, Any]) -> str:
-    return (f"{name[:24]:<24} {m['n']:>6} {m['bends']:>6} {m['lower']:>6} "
+    return (f"{name[:24]:<24} {m['n']:>6} {m['holes']:>5} {m['bends']:>6} {m['lower']:>6} "
             f"{'yes' if m['optimal'] else 'no':>7} {m['solve_ms']:>9.2f} {m['bound_ms']:>9.2f} "
-            f"{'yes' if m['verifies'] else 'NO':>8}")
+            f"{m['verify_ms']:>9.2f} {'yes' if m['verifies'] else 'NO':>8}")
 
 
 def measure(polygon: Any, visibility: str) -> Dict[str, Any]:
@@ -77,9 +73,11 @@ def measure(polygon: Any, visibility: str) -> Dict[str, Any]:
     lower = route.bends_lower_bound
     t2 = time.perf_counter()
     covers = verify(polygon, route.points, visibility=visibility).covers
-    n = len(as_vertex_array(polygon))
-    return {"n": n, "bends": route.bends, "lower": lower, "optimal": route.proven_optimal,
-            "solve_ms": 1000 * (t1 - t0), "bound_ms": 1000 * (t2 - t1), "verifies": covers}
+    t3 = time.perf_counter()
+    rings = as_rings(polygon)
+    return {"n": sum(len(r) for r in rings), "holes": len(rings) - 1, "bends": route.bends,
+            "lower": lower, "optimal": route.proven_optimal, "solve_ms": 1000 * (t1 - t0),
+            "bound_ms": 1000 * (t2 - t1), "verify_ms": 1000 * (t3 - t2), "verifies": covers}
 
 
 def plans_table(source: str, visibility: str) -> int:
@@ -92,33 +90,32 @@ def plans_table(source: str, visibility: str) -> int:
           "algorithm=auto")
     print(HEADER)
     rows: List[Dict[str, Any]] = []
-    holes = 0
     progress = sys.stderr.isatty()
     for k, (name, plan) in enumerate(everything, 1):
         if progress:
             print(f"\r[{k}/{len(everything)}] {name[:40]:<40}", end="", file=sys.stderr, flush=True)
-        if _has_holes(plan):
-            holes += 1
-            continue
         m = measure(_polygon(plan), visibility)
         rows.append(m)
         print(("\r" + " " * 60 + "\r" if progress else "") + _row(name, m), flush=True)
     if progress:
         print("\r" + " " * 60 + "\r", end="", file=sys.stderr)
-    _summary(rows, holes)
+    for label, part in (("without holes", [m for m in rows if not m["holes"]]),
+                        ("with holes", [m for m in rows if m["holes"]]), ("in all", rows)):
+        _summary(part, label)
     return 0 if all(m["verifies"] for m in rows) else 1
 
 
-def _summary(rows: List[Dict[str, Any]], holes: int) -> None:
-    skipped = f", {holes} with holes skipped (issue 21)" if holes else ""
+def _summary(rows: List[Dict[str, Any]], label: str) -> None:
     if not rows:
-        print(f"no plans solved{skipped}")
+        print(f"no plans {label}")
         return
     times = [m["solve_ms"] for m in rows]
+    verify_times = [m["verify_ms"] for m in rows]
     bends = sum(m["bends"] for m in rows)
     lower = sum(m["lower"] for m in rows)
     gap = f"{100 * (bends - lower) / lower:.1f}%" if lower else "n/a"
-    print(f"{len(rows)} plans{skipped}: solve median {np.median(times):.2f} ms, max "
-          f"{max(times):.2f} ms; bends {bends} against lower bound {lower} (gap {gap}); proven "
-          f"optimal {sum(m['optimal'] for m in rows)}/{len(rows)}; verified "
+    print(f"{len(rows)} plans {label}: solve median {np.median(times):.2f} ms, max "
+          f"{max(times):.2f} ms; verify median {np.median(verify_times):.2f} ms; bends {bends} "
+          f"against lower bound {lower} (gap {gap}); proven optimal "
+          f"{sum(m['optimal'] for m in rows)}/{len(rows)}; verified "
           f"{sum(m['verifies'] for m in rows)}/{len(rows)}")

@@ -9,7 +9,8 @@ from typing import Any, Dict, List, Mapping, Optional, Tuple
 import numpy as np
 
 from . import _verify
-from ._api import VISIBILITY_MODELS, PolygonLike, Route, _check_option, _exact_float64, as_vertex_array
+from ._api import VISIBILITY_MODELS, PolygonLike, Route, _check_option
+from ._rings import as_rings, exact_float64
 from ._errors import InvalidArgumentError, InvalidRouteError
 
 RouteLike = Any  # Route, (k, 2) array-like, (x, y), shapely LineString/Point, GeoJSON, {"route": ...}
@@ -90,7 +91,7 @@ def as_route_array(route: RouteLike) -> np.ndarray:
         arr = arr.reshape(1, 2)  # a single point (x, y)
     if arr.ndim != 2 or arr.shape[1] != 2:
         raise InvalidArgumentError(f"route points must have shape (k, 2), got {arr.shape}")
-    return np.ascontiguousarray(_exact_float64(arr))
+    return np.ascontiguousarray(exact_float64(arr))
 
 
 def _geojson_polygon(rings: List[np.ndarray]) -> Dict[str, Any]:
@@ -139,9 +140,9 @@ def verify(polygon: PolygonLike, route: RouteLike, *, visibility: str = "rect") 
     (False, Fraction(4, 1), True)
     """
     _check_option("visibility", visibility, VISIBILITY_MODELS)
-    vertices = as_vertex_array(polygon)
+    outer, *holes = as_rings(polygon)
     points = as_route_array(route)
-    covers, pieces, area, witness = _verify.verify(vertices, points, visibility)
+    covers, pieces, area, witness = _verify.verify(outer, points, visibility, holes=holes)
     return Coverage(
         covers=bool(covers),
         uncovered=[_geojson_polygon(rings) for rings in pieces],

@@ -5,7 +5,9 @@
     orthowatch verify POLYGON_FILE ROUTE_FILE [--visibility rect|axis] [--json]
     orthowatch solvers [--markdown]
 
-A polygon file is JSON ``{"vertices": [[x, y], ...]}`` or a GeoJSON Polygon / Feature; a route
+A polygon file is JSON ``{"vertices": [[x, y], ...], "holes": [[[x, y], ...], ...]}`` ("holes"
+optional) or a GeoJSON Polygon (interior rings are holes), Feature, or MultiPolygon or
+FeatureCollection of one piece; a route
 file is JSON ``{"route": [[x, y], ...]}`` (``solve --json`` output as is) or a GeoJSON
 LineString / Point / Feature; ``-`` reads stdin.
 

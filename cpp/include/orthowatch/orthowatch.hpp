@@ -10,7 +10,11 @@
 //
 // Header-only, C++17, no dependencies. Terms are those of docs/definitions.md. Which solver
 // runs for which case is the solver table (solvers/table.hpp, docs/reference/solvers.md). Vertex
-// arrays are n interleaved x, y doubles; the memory is only read.
+// arrays are n interleaved x, y doubles; the memory is only read. A polygon with holes is a
+// polygon_view: the outer ring and the holes, each such an array (core/polygon_with_holes.hpp):
+//
+//   const double square[] = {0, 0, 3, 0, 3, 3, 0, 3}, pillar[] = {1, 1, 2, 1, 2, 2, 1, 2};
+//   orthowatch::route r = orthowatch::solve({{square, 4}, {{pillar, 4}}});
 #pragma once
 
 #include <cstddef>
@@ -21,6 +25,7 @@
 #include "bounds/chord_packing.hpp"
 #include "core/errors.hpp"
 #include "core/polygon.hpp"
+#include "core/polygon_with_holes.hpp"
 #include "core/route.hpp"
 #include "core/simplicity.hpp"
 #include "core/visibility.hpp"
@@ -35,8 +40,16 @@
 namespace orthowatch {
 
 // A route covering P, with the frame, the algorithm and the solver-table row that found it.
+inline solution solve_detailed(const polygon_view& p, const solve_options& options = {}) {
+  return dispatch(p, options);
+}
+
 inline solution solve_detailed(const double* xy, std::size_t n, const solve_options& options = {}) {
   return dispatch(xy, n, options);
+}
+
+inline route solve(const polygon_view& p, const solve_options& options = {}) {
+  return solve_detailed(p, options).found;
 }
 
 inline route solve(const double* xy, std::size_t n, const solve_options& options = {}) {
@@ -55,57 +68,82 @@ route solve(const Points& vertices, const solve_options& options = {}) {
   return solve(xy.data(), vertices.size(), options);
 }
 
-// Throws the error solve would raise for a polygon that is not of this class (x-monotone), or
-// that is not a simple orthogonal polygon (any other class): invalid_polygon_error and its
-// kinds, naming the defect and the caller's vertex.
-inline void validate(const double* xy, std::size_t n, polygon_class shape) {
-  const ring r = ring::from_xy(xy, n);
-  if (shape == polygon_class::x_monotone)
-    for_each_slab(r, [](double, double, double, double) {});
-  else
-    check_simple(r);
+// The polygon validated: every ring simple and orthogonal, every hole inside the outer ring and
+// touching nothing (invalid_polygon_error names the defect, the ring and the caller's vertex).
+inline polygon checked_polygon(const polygon_view& p) {
+  polygon out = polygon::from_view(p);
+  check_polygon(out);
+  return out;
 }
 
-// Exact, without CGAL: does the route (k points) cover the simple orthogonal polygon under
+// Throws the error solve would raise for a polygon that is not of this class (x-monotone), or
+// that is not a valid orthogonal polygon (any other class; holes allowed): invalid_polygon_error
+// and its kinds, naming the defect, the ring and the caller's vertex.
+inline void validate(const polygon_view& p, polygon_class shape) {
+  if (shape == polygon_class::x_monotone && p.holes.empty()) {
+    for_each_slab(ring::from_xy(p.outer.xy, p.outer.n), [](double, double, double, double) {});
+    return;
+  }
+  const polygon checked = checked_polygon(p);
+  if (shape == polygon_class::x_monotone) frame_input(checked, std::nullopt, {}).outer_ring();
+}
+
+inline void validate(const double* xy, std::size_t n, polygon_class shape) {
+  validate(polygon_view(xy, n), shape);
+}
+
+// Exact, without CGAL: does the route (k points) cover the polygon (holes allowed) under
 // `model`? Throws invalid_polygon_error for a bad polygon, invalid_route_error for a bad route.
+inline bool covers(const polygon_view& p, const point* route_points, std::size_t k,
+                   visibility model) {
+  return covers(checked_polygon(p), std::vector<point>(route_points, route_points + k), model);
+}
+
 inline bool covers(const double* xy, std::size_t n, const point* route_points, std::size_t k,
                    visibility model) {
-  const ring r = ring::from_xy(xy, n);
-  check_simple(r);
-  return covers(r, std::vector<point>(route_points, route_points + k), model);
+  return covers(polygon_view(xy, n), route_points, k, model);
 }
 
-// A lower bound on the bends of every route covering the simple orthogonal polygon, in both
-// models (docs/theory/chord-packing-bound.md). It costs a few times a
-// solve of the paper's method, so solve leaves it to the caller; a route that is proven optimal
-// is its own bound.
+// A lower bound on the bends of every route covering the polygon (holes allowed), in both
+// models (docs/theory/chord-packing-bound.md). It costs a few times a solve of the paper's
+// method, so solve leaves it to the caller; a route that is proven optimal is its own bound.
 // With a start, the bound is for routes from it: a point of P (invalid_start_error otherwise).
+inline std::size_t bends_lower_bound(const polygon_view& p,
+                                     const std::optional<point>& start = {}) {
+  const polygon checked = checked_polygon(p);
+  if (start) check_in_polygon(checked, *start);
+  return bounds::chord_packing_bound(checked, start);
+}
+
 inline std::size_t bends_lower_bound(const double* xy, std::size_t n,
                                      const std::optional<point>& start = {}) {
-  const ring r = ring::from_xy(xy, n);
-  check_simple(r);
-  if (start) check_in_polygon(r, *start);
-  return bounds::chord_packing_bound(r, start);
+  return bends_lower_bound(polygon_view(xy, n), start);
 }
 
-// The vertical decomposition of a simple orthogonal polygon, and its cells in dual-path order
-// when it is a path polygon (else why not: the rectangle with three or more neighbours).
+// The vertical decomposition of an orthogonal polygon (holes allowed: its dual graph then has a
+// cycle per hole), and its cells in dual-path order when it is a path polygon (else why not:
+// the rectangle with three or more neighbours, or the holes).
 struct decomposition {
   vertical_decomposition vertical;
   std::optional<std::vector<std::size_t>> path_order;
   std::optional<not_path_polygon_error> not_path;
 };
 
-inline decomposition decompose(const double* xy, std::size_t n) {
-  const ring r = ring::from_xy(xy, n);
-  check_simple(r);
-  decomposition d{vertical_decomposition(r), std::nullopt, std::nullopt};
+inline decomposition decompose(const polygon_view& p) {
+  const polygon checked = checked_polygon(p);
+  decomposition d{vertical_decomposition(checked), std::nullopt, std::nullopt};
   try {
-    d.path_order = dual_path(r, d.vertical);
+    d.path_order = dual_path(frame_input(checked, std::nullopt, {}).outer_ring(), d.vertical);
   } catch (const not_path_polygon_error& e) {
     d.not_path = e;
+  } catch (const not_monotone_error& e) {  // holes
+    d.not_path = not_path_polygon_error(e.vertex(), e.what());
   }
   return d;
+}
+
+inline decomposition decompose(const double* xy, std::size_t n) {
+  return decompose(polygon_view(xy, n));
 }
 
 }  // namespace orthowatch

@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "../core/polygon.hpp"
+#include "../core/polygon_with_holes.hpp"
 #include "../decompose/vertical.hpp"
 
 namespace orthowatch {
@@ -137,12 +138,15 @@ inline bool strictly_between(double a, double b, double& out) {
 
 class chord_packing {
  public:
-  explicit chord_packing(const ring& r)
-      : vertical_(r), horizontal_(transposed(r, storage_)),
+  explicit chord_packing(const polygon& p)
+      : vertical_(p), horizontal_(transposed_polygon(p, storage_)),
         vertical_chords_(vertical_, 0), horizontal_chords_(horizontal_, vertical_chords_.size()) {
-    for (std::size_t i = 0; i < r.size(); ++i) {
-      xs_.push_back(r[i].x);
-      ys_.push_back(r[i].y);
+    for (std::size_t k = 0; k < p.ring_count(); ++k) {
+      const ring& r = p.ring_at(k);
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        xs_.push_back(r[i].x);
+        ys_.push_back(r[i].y);
+      }
     }
     for (auto* v : {&xs_, &ys_}) {
       std::sort(v->begin(), v->end());
@@ -199,20 +203,22 @@ class chord_packing {
     return out;
   }
 
-  // The chord graph's adjacency, or nothing when it has more than max_edges crossings.
-  std::optional<std::vector<std::vector<std::size_t>>> graph(std::size_t max_edges) const {
-    std::vector<std::vector<std::size_t>> adjacent(chords());
+  // The chord graph's adjacency into `adjacent`; false (and `adjacent` unusable) when it has
+  // more than max_edges crossings. (An out-parameter: GCC 12 warns falsely about freeing an
+  // optional's vector of vectors returned from here.)
+  bool graph(std::size_t max_edges, std::vector<std::vector<std::size_t>>& adjacent) const {
+    adjacent.assign(chords(), {});
     std::size_t edges = 0;
     for (std::size_t h = horizontal_chords_.first_id(); h < chords(); ++h) {
       edges += vertical_chords_.levels_in(horizontal_chords_.low(h), horizontal_chords_.high(h));
-      if (edges > max_edges) return std::nullopt;
+      if (edges > max_edges) return false;
       vertical_chords_.crossing(horizontal_chords_.low(h), horizontal_chords_.high(h),
                                 horizontal_chords_.level(h), false, [&](std::size_t v) {
                                   adjacent[h].push_back(v);
                                   adjacent[v].push_back(h);
                                 });
     }
-    return adjacent;
+    return true;
   }
 
  private:
@@ -221,15 +227,6 @@ class chord_packing {
     double v_low, v_high, h_low, h_high;  // the extents of V(w) in y and of H(w) in x
     std::size_t estimate;                 // the levels its chords are looked for at
   };
-
-  static ring transposed(const ring& r, std::vector<double>& storage) {
-    storage.resize(2 * r.size());
-    for (std::size_t i = 0; i < r.size(); ++i) {
-      storage[2 * i] = r[i].y;
-      storage[2 * i + 1] = r[i].x;
-    }
-    return ring::from_xy(storage.data(), r.size());
-  }
 
   // The grid value next to v inwards: above v when `up`, else below.
   static double next_value(const std::vector<double>& grid, double v, bool up) {
@@ -271,7 +268,7 @@ class chord_packing {
     return located;
   }
 
-  std::vector<double> storage_;
+  std::vector<std::vector<double>> storage_;  // the transposed rings (declared first: built first)
   vertical_decomposition vertical_, horizontal_;
   candidate_chords vertical_chords_, horizontal_chords_;
   std::vector<double> xs_, ys_;
@@ -334,20 +331,20 @@ inline std::size_t spanning_tree_weight(const std::vector<std::vector<std::size_
 
 namespace bounds {
 
-// A lower bound on the bends of every route covering the simple orthogonal polygon `r`
-// (validate it first), in both models, starting at `start` when given (a point of P).
-inline std::size_t chord_packing_bound(const ring& r, const std::optional<point>& start = {},
+// A lower bound on the bends of every route covering the valid polygon `p` (check_polygon first;
+// a ring converts), in both models, starting at `start` when given (a point of P).
+inline std::size_t chord_packing_bound(const polygon& p, const std::optional<point>& start = {},
                                        std::size_t max_work = packing_max_work,
                                        std::size_t max_edges = graph_max_edges) {
-  const detail::chord_packing packing(r);
+  const detail::chord_packing packing(p);
   std::vector<std::vector<std::size_t>> terminals = packing.witnesses(max_work);
   const std::size_t packed = terminals.size();
   if (start) terminals.push_back(packing.through(*start));
-  const auto graph = packing.graph(max_edges);
-  if (!graph) return packed > 0 ? packed - 1 : 0;
+  std::vector<std::vector<std::size_t>> graph;
+  if (!packing.graph(max_edges, graph)) return packed > 0 ? packed - 1 : 0;
   // Without a start the tree has packed - 1 edges of weight at least 1 each, so it is never
   // weaker than the packing alone.
-  return detail::spanning_tree_weight(*graph, terminals);
+  return detail::spanning_tree_weight(graph, terminals);
 }
 
 }  // namespace bounds

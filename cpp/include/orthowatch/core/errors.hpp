@@ -25,6 +25,8 @@ enum class defect {
   self_intersection,
   not_monotone,
   not_path_polygon,
+  rings_touch,   // a hole meets the outer ring or another hole
+  hole_outside,  // a hole that is not inside the outer ring, or lies inside another hole
 };
 
 inline const char* defect_name(defect d) {
@@ -36,6 +38,8 @@ inline const char* defect_name(defect d) {
     case defect::self_intersection: return "self_intersection";
     case defect::not_monotone: return "not_monotone";
     case defect::not_path_polygon: return "not_path_polygon";
+    case defect::rings_touch: return "rings_touch";
+    case defect::hole_outside: return "hole_outside";
   }
   return "unknown";
 }
@@ -45,16 +49,20 @@ class invalid_polygon_error : public error {
  public:
   static constexpr std::size_t no_vertex = std::numeric_limits<std::size_t>::max();
 
-  invalid_polygon_error(defect d, std::size_t vertex, const std::string& what)
-      : error(what), defect_(d), vertex_(vertex) {}
+  invalid_polygon_error(defect d, std::size_t vertex, const std::string& what,
+                        std::size_t ring = 0)
+      : error(what), defect_(d), vertex_(vertex), ring_(ring) {}
 
   defect which() const noexcept { return defect_; }
-  // Index into the caller's input, or no_vertex when the defect has no single vertex.
+  // Index into the caller's ring, or no_vertex when the defect has no single vertex.
   std::size_t vertex() const noexcept { return vertex_; }
+  // The ring of that vertex: 0 the outer ring, k the k-th hole (as in a GeoJSON Polygon).
+  std::size_t ring() const noexcept { return ring_; }
 
  private:
   defect defect_;
   std::size_t vertex_;
+  std::size_t ring_;
 };
 
 // A simple orthogonal polygon that is not x-monotone.

@@ -68,8 +68,16 @@ class ring {
   ring() = default;
   ring(ring&&) noexcept = default;  // moving a std::vector keeps its buffer, so xy_ stays valid
   ring& operator=(ring&&) noexcept = default;
-  ring(const ring&) = delete;
-  ring& operator=(const ring&) = delete;
+  // A copy of a view is a view of the same memory; a copy of an owning ring owns a copy.
+  ring(const ring& other)
+      : xy_(other.xy_), size_(other.size_), owned_(other.owned_),
+        input_index_(other.input_index_), leftmost_(other.leftmost_), max_x_(other.max_x_) {
+    if (!owned_.empty()) xy_ = owned_.data();
+  }
+  ring& operator=(const ring& other) {
+    if (this != &other) *this = ring(other);
+    return *this;
+  }
 
   std::size_t size() const noexcept { return size_; }
   point operator[](std::size_t i) const noexcept { return {xy_[2 * i], xy_[2 * i + 1]}; }

@@ -18,22 +18,30 @@
 
 namespace orthowatch::detail {
 
-// Two edges (by index: edge i runs from vertex i to vertex i+1) that share a point although they
-// are not neighbours on the ring, and the shared point.
+// Two edges (by index: edge i of a ring runs from vertex i to vertex i+1) that share a point
+// although they are not neighbours on one ring, and the shared point. The rings are indices into
+// the list of rings searched (one ring, or the outer ring and the holes).
 struct edge_contact {
   std::size_t edge_a;
   std::size_t edge_b;
   point where;
+  std::size_t ring_a = 0, ring_b = 0;
 };
 
 struct axis_segment {
   double fixed;   // y of a horizontal edge, x of a vertical one
   double lo, hi;  // extent along the other axis
   std::size_t edge;
+  std::size_t ring = 0;
 };
 
 inline bool edges_adjacent(std::size_t a, std::size_t b, std::size_t n) {
   return (a + 1) % n == b || (b + 1) % n == a;
+}
+
+inline bool edges_adjacent(const axis_segment& a, const axis_segment& b,
+                           const std::vector<std::size_t>& ring_sizes) {
+  return a.ring == b.ring && edges_adjacent(a.edge, b.edge, ring_sizes[a.ring]);
 }
 
 // Collinear edges on the same line that overlap or touch. Consecutive edges are never collinear in
@@ -51,7 +59,7 @@ inline std::optional<edge_contact> collinear_contact(std::vector<axis_segment> s
       if (segs[j].lo <= segs[far].hi) {
         const double at = segs[j].lo;
         const point p = horizontal ? point{at, segs[j].fixed} : point{segs[j].fixed, at};
-        return edge_contact{segs[far].edge, segs[j].edge, p};
+        return edge_contact{segs[far].edge, segs[j].edge, p, segs[far].ring, segs[j].ring};
       }
       if (segs[j].hi > segs[far].hi) far = j;
     }
@@ -64,7 +72,7 @@ inline std::optional<edge_contact> collinear_contact(std::vector<axis_segment> s
 // ordered by y; closed segments, so touching counts.
 inline std::optional<edge_contact> crossing_contact(const std::vector<axis_segment>& hs,
                                                     const std::vector<axis_segment>& vs,
-                                                    std::size_t n) {
+                                                    const std::vector<std::size_t>& ring_sizes) {
   enum kind { insert = 0, query = 1, erase = 2 };
   struct event {
     double x;
@@ -93,31 +101,43 @@ inline std::optional<edge_contact> crossing_contact(const std::vector<axis_segme
       for (auto it = active.lower_bound({v.lo, 0}); it != active.end() && it->first <= v.hi;
            ++it) {
         const axis_segment& h = hs[it->second];
-        if (edges_adjacent(h.edge, v.edge, n)) continue;
-        return edge_contact{h.edge, v.edge, point{v.fixed, h.fixed}};
+        if (edges_adjacent(h, v, ring_sizes)) continue;
+        return edge_contact{h.edge, v.edge, point{v.fixed, h.fixed}, h.ring, v.ring};
       }
     }
   }
   return std::nullopt;
 }
 
-// The first contact found between two non-adjacent edges, or nothing if the ring is simple.
-inline std::optional<edge_contact> find_self_contact(const ring& r) {
-  const std::size_t n = r.size();
+// The first contact found between two edges of the rings that are not neighbours on one ring, or
+// nothing if every ring is simple and no two rings meet. One sweep over all edges.
+inline std::optional<edge_contact> find_contact(const std::vector<const ring*>& rings) {
+  std::size_t total = 0;
+  std::vector<std::size_t> sizes;
+  for (const ring* r : rings) {
+    sizes.push_back(r->size());
+    total += r->size();
+  }
   std::vector<axis_segment> hs, vs;
-  hs.reserve(n / 2 + 1);
-  vs.reserve(n / 2 + 1);
-  for (std::size_t i = 0; i < n; ++i) {
-    const point a = r[i], b = r.at_cyclic(i + 1);
-    if (a.y == b.y)
-      hs.push_back({a.y, std::min(a.x, b.x), std::max(a.x, b.x), i});
-    else
-      vs.push_back({a.x, std::min(a.y, b.y), std::max(a.y, b.y), i});
+  hs.reserve(total / 2 + 1);
+  vs.reserve(total / 2 + 1);
+  for (std::size_t k = 0; k < rings.size(); ++k) {
+    const ring& r = *rings[k];
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const point a = r[i], b = r.at_cyclic(i + 1);
+      if (a.y == b.y)
+        hs.push_back({a.y, std::min(a.x, b.x), std::max(a.x, b.x), i, k});
+      else
+        vs.push_back({a.x, std::min(a.y, b.y), std::max(a.y, b.y), i, k});
+    }
   }
   if (auto c = collinear_contact(hs, true)) return c;
   if (auto c = collinear_contact(vs, false)) return c;
-  return crossing_contact(hs, vs, n);
+  return crossing_contact(hs, vs, sizes);
 }
+
+// The first contact found between two non-adjacent edges, or nothing if the ring is simple.
+inline std::optional<edge_contact> find_self_contact(const ring& r) { return find_contact({&r}); }
 
 // The vertex to name for a contact: an endpoint of either edge that lies at the contact point
 // (a vertex touching another edge), else the first vertex of the later edge.

@@ -124,10 +124,10 @@ inline bool boxes_cover(const std::vector<rectangle>& seen, const std::vector<ce
 
 }  // namespace detail
 
-// Exact: does the route cover the simple orthogonal polygon `r` under `model`? Throws
-// invalid_route_error like seen_region when the route is not a route in P.
-inline bool covers(const ring& r, const std::vector<point>& route, visibility model) {
-  const seen_region seen(r, route, model);
+// Exact: does the route cover the valid polygon `p` (check_polygon; a ring converts) under
+// `model`? Throws invalid_route_error like seen_region when the route is not a route in P.
+inline bool covers(const polygon& p, const std::vector<point>& route, visibility model) {
+  const seen_region seen(p, route, model);
   return detail::boxes_cover(seen.rectangles(), seen.vertical().cells());
 }
 

@@ -33,6 +33,7 @@
 #include "../decompose/vertical.hpp"
 #include "../core/errors.hpp"
 #include "../core/polygon.hpp"
+#include "../core/polygon_with_holes.hpp"
 #include "../core/route.hpp"
 
 namespace orthowatch {
@@ -105,24 +106,15 @@ class seen_region_builder {
   bool transposed_;
 };
 
-inline ring transposed_ring(const ring& r, std::vector<double>& storage) {
-  storage.resize(2 * r.size());
-  for (std::size_t i = 0; i < r.size(); ++i) {
-    storage[2 * i] = r[i].y;
-    storage[2 * i + 1] = r[i].x;
-  }
-  return ring::from_xy(storage.data(), r.size());
-}
-
 }  // namespace detail
 
-// Computes the seen region V' (see the header comment) of `route` in the simple orthogonal ring
-// `r` under `model`, as a list of rectangles inside P whose union is V'. Throws
+// Computes the seen region V' (see the header comment) of `route` in the valid polygon `p`
+// (check_polygon; a ring converts) under `model`, as a list of rectangles inside P whose union is V'. Throws
 // invalid_route_error when the route is empty, not finite, has a diagonal segment or leaves P.
 class seen_region {
  public:
-  seen_region(const ring& r, std::vector<point> route, visibility model)
-      : route_(std::move(route)), vertical_(r), horizontal_(transposed(r)) {
+  seen_region(const polygon& p, std::vector<point> route, visibility model)
+      : route_(std::move(route)), vertical_(p), horizontal_(transposed(p)) {
     check_route_shape();
     build(model);
   }
@@ -132,9 +124,9 @@ class seen_region {
   const vertical_decomposition& vertical() const { return vertical_; }
 
  private:
-  static vertical_decomposition transposed(const ring& r) {
-    std::vector<double> storage;
-    return vertical_decomposition(detail::transposed_ring(r, storage));
+  static vertical_decomposition transposed(const polygon& p) {
+    std::vector<std::vector<double>> storage;
+    return vertical_decomposition(detail::transposed_polygon(p, storage));
   }
 
   void check_route_shape() const {

@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: MIT
-// orthowatch — vertical decomposition of any simple orthogonal polygon.
+// orthowatch — vertical decomposition of any orthogonal polygon, with or without holes.
 //
 // The cells are the rectangles obtained by extending the vertical edge at every reflex vertex into
 // the interior until it meets the boundary: each cell is bounded above and below by polygon edges
 // and left and right by polygon edges or by those cuts. Two cells are neighbours when they share a
 // part of positive length of a vertical side. Built by one left-to-right sweep in O(n log n).
+// Holes need nothing of their own: each vertical edge opens P or closes it for the sweep, by the
+// orientation of its ring (a hole has P outside it). The dual graph is a tree when P has no
+// holes; each hole adds a cycle.
 //
 // Facts used by the users of this header: the vertical chord of P through a point that is not on
 // a cut or a vertical edge is exactly the vertical side-to-side extent of its cell; cells at the
@@ -18,6 +21,7 @@
 #include <vector>
 
 #include "../core/polygon.hpp"
+#include "../core/polygon_with_holes.hpp"
 
 namespace orthowatch {
 
@@ -28,7 +32,9 @@ struct cell {
 class vertical_decomposition {
  public:
   // `r` must be a simple orthogonal ring (validate first); either orientation.
-  explicit vertical_decomposition(const ring& r) { build(r); }
+  explicit vertical_decomposition(const ring& r) { build({&r}); }
+  // `p` must be valid (check_polygon); rings of either orientation.
+  explicit vertical_decomposition(const polygon& p) { build(p.ring_pointers()); }
 
   const std::vector<cell>& cells() const noexcept { return cells_; }
   // Neighbours across the right (left) side of cell c, sorted by y.
@@ -66,7 +72,7 @@ class vertical_decomposition {
     double bottom, top;
   };
 
-  void build(const ring& r);
+  void build(const std::vector<const ring*>& rings);  // rings[0] outer, the rest holes
   void process_column(double x, const std::vector<vertical_edge>& edges);
   std::size_t open_cell(double x, interval iv) {
     cells_.push_back({x, x, iv.bottom, iv.top});
@@ -94,18 +100,21 @@ inline bool counter_clockwise(const ring& r) {
 
 }  // namespace detail
 
-inline void vertical_decomposition::build(const ring& r) {
-  const std::size_t n = r.size();
-  const bool ccw = detail::counter_clockwise(r);
+inline void vertical_decomposition::build(const std::vector<const ring*>& rings) {
   std::vector<vertical_edge> edges;
-  edges.reserve(n / 2);
-  for (std::size_t i = 0; i < n; ++i) {
-    const point a = r[i], b = r.at_cyclic(i + 1);
-    if (a.x != b.x) continue;
-    // Counter-clockwise, the interior is on the left of each edge: a downward edge has it on the
-    // right (east), so the edge opens P for a sweep moving right.
-    const bool down = b.y < a.y;
-    edges.push_back({a.x, std::min(a.y, b.y), std::max(a.y, b.y), down == ccw});
+  for (std::size_t k = 0; k < rings.size(); ++k) {
+    const ring& r = *rings[k];
+    // P is inside the outer ring and outside a hole: a hole runs as if reversed.
+    const bool ccw = detail::counter_clockwise(r) == (k == 0);
+    edges.reserve(edges.size() + r.size() / 2);
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const point a = r[i], b = r.at_cyclic(i + 1);
+      if (a.x != b.x) continue;
+      // Counter-clockwise, P is on the left of each edge: a downward edge has it on the right
+      // (east), so the edge opens P for a sweep moving right.
+      const bool down = b.y < a.y;
+      edges.push_back({a.x, std::min(a.y, b.y), std::max(a.y, b.y), down == ccw});
+    }
   }
   std::sort(edges.begin(), edges.end(),
             [](const vertical_edge& p, const vertical_edge& q) { return p.x < q.x; });

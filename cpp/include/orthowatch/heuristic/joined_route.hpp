@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
-// orthowatch — a covering route for every simple orthogonal polygon: solve path-shaped pieces,
-// join their routes (docs/theory/joined-route.md).
+// orthowatch — a covering route for every orthogonal polygon, with or without holes: solve
+// path-shaped pieces, join their routes (docs/theory/joined-route.md).
 //
-// 1. Cut the dual tree of the vertical decomposition into the fewest paths of cells (pieces,
-//    detail/path_pieces.hpp). Each piece is a polygon inside P whose dual graph is a path.
+// 1. Cut the dual tree of the vertical decomposition (with holes: a spanning tree of its dual
+//    graph) into the fewest paths of cells (pieces, detail/path_pieces.hpp). Each piece is a
+//    polygon inside P without holes whose dual graph is a path.
 // 2. Solve every piece on its own with the piece solver the caller passes (the solver table's
 //    rows for monotone polygons and path polygons). A piece that it cannot solve, or whose union
 //    pinches at a corner, is cut in two, down to single cells, which a segment across the cell
@@ -58,8 +59,8 @@ namespace detail {
 
 class route_joiner {
  public:
-  route_joiner(const ring& r, const heuristic::piece_solver& solve_piece)
-      : decomposition_(r), solve_piece_(solve_piece) {}
+  route_joiner(const polygon& p, const heuristic::piece_solver& solve_piece)
+      : decomposition_(p), solve_piece_(solve_piece) {}
 
   std::size_t cells() const { return decomposition_.cells().size(); }
 
@@ -185,20 +186,21 @@ class route_joiner {
 
 namespace heuristic {
 
-// A route covering the simple orthogonal polygon `r` (validate it first) under `model`, starting
-// at `start` when given: any point of P, on the boundary or inside (invalid_start_error when it
-// is outside P or not finite).
-inline route joined_route(const ring& r, visibility model, const std::optional<point>& start,
+// A route covering the valid polygon `p` (check_polygon first; a ring converts) under `model`,
+// starting at `start` when given: any point of P, on the boundary or inside (invalid_start_error
+// when it is outside P or not finite).
+inline route joined_route(const polygon& p, visibility model, const std::optional<point>& start,
                           const piece_solver& solve_piece) {
   if (start && (!std::isfinite(start->x) || !std::isfinite(start->y)))
     throw invalid_start_error("start point has a non-finite coordinate");
-  detail::route_joiner joiner(r, solve_piece);
+  detail::route_joiner joiner(p, solve_piece);
   route joined = joiner.run(start);
-  if (r.size() > simplify_max_vertices) return joined;
-  const detail::route_simplifier simplifier(r, model, start.has_value(), simplify_max_work);
+  const std::size_t n = p.vertex_count();
+  if (n > simplify_max_vertices) return joined;
+  const detail::route_simplifier simplifier(p, model, start.has_value(), simplify_max_work);
   route best = simplifier.run(std::move(joined));
   // Small polygons: every cell as the root of the dual tree, the best route kept.
-  const std::size_t roots = r.size() > 64 ? 0 : joiner.cells();
+  const std::size_t roots = n > 64 ? 0 : joiner.cells();
   for (std::size_t root = 0; root < roots; ++root) {
     route other = simplifier.run(joiner.run(start, root));
     if (detail::better(other, best)) best = std::move(other);

@@ -42,11 +42,14 @@ class route_simplifier {
   // `max_work` (0: none) caps one run(): once the coverage tests have looked at that many
   // polygon and route vertices in all, every further move is declined, so the run ends with
   // the best route found so far (still covering).
-  route_simplifier(const ring& r, visibility model, bool fixed_start, std::size_t max_work = 0)
-      : ring_(r), model_(model), fixed_(fixed_start), max_work_(max_work) {
-    for (std::size_t i = 0; i < r.size(); ++i) {
-      xs_.push_back(r[i].x);
-      ys_.push_back(r[i].y);
+  route_simplifier(polygon p, visibility model, bool fixed_start, std::size_t max_work = 0)
+      : polygon_(std::move(p)), model_(model), fixed_(fixed_start), max_work_(max_work) {
+    for (std::size_t k = 0; k < polygon_.ring_count(); ++k) {
+      const ring& r = polygon_.ring_at(k);
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        xs_.push_back(r[i].x);
+        ys_.push_back(r[i].y);
+      }
     }
     for (auto* v : {&xs_, &ys_}) {
       std::sort(v->begin(), v->end());
@@ -114,7 +117,7 @@ class route_simplifier {
 
   bool inside(std::vector<point> points) const {
     try {
-      seen_region(ring_, std::move(points), model_);
+      seen_region(polygon_, std::move(points), model_);
       return true;
     } catch (const invalid_route_error&) {
       return false;
@@ -123,9 +126,9 @@ class route_simplifier {
 
   bool covering(const route& candidate) const {
     if (max_work_ != 0 && work_ > max_work_) return false;
-    work_ += ring_.size() + candidate.points.size();
+    work_ += polygon_.vertex_count() + candidate.points.size();
     try {
-      return covers(ring_, candidate.points, model_);
+      return covers(polygon_, candidate.points, model_);
     } catch (const invalid_route_error&) {
       return false;  // the candidate leaves P
     }
@@ -278,7 +281,7 @@ class route_simplifier {
 
   bool covering_or_outside(const route& candidate) const {
     try {
-      return covers(ring_, candidate.points, model_);
+      return covers(polygon_, candidate.points, model_);
     } catch (const invalid_route_error&) {
       return true;
     }
@@ -290,7 +293,7 @@ class route_simplifier {
     return any;
   }
 
-  const ring& ring_;
+  polygon polygon_;  // a copy of a view is a view: cheap
   visibility model_;
   bool fixed_;
   std::vector<double> xs_, ys_;

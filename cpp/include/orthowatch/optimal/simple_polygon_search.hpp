@@ -330,13 +330,14 @@ namespace optimal {
 // so that a polygon too large for the search stops before it is spent.
 using incumbent_route = std::function<std::optional<route>()>;
 
-// The optimal route of the simple orthogonal ring `r` (validated) under `model`, starting at
-// `start` (a point of P, checked here) when given. Throws step_limit_error at `max_steps`.
-inline route simple_polygon_search(const ring& r, visibility model, std::optional<point> start,
+// The optimal route of the valid polygon `p` (check_polygon; holes allowed; a ring converts)
+// under `model`, starting at `start` (a point of P, checked here) when given. Throws
+// step_limit_error at `max_steps`.
+inline route simple_polygon_search(const polygon& p, visibility model, std::optional<point> start,
                                    std::size_t max_steps, const incumbent_route& incumbent) {
-  if (start) check_in_polygon(r, *start);
+  if (start) check_in_polygon(p, *start);
   detail::step_budget budget{max_steps, max_steps, &detail::simple_polygon_search_limit};
-  const detail::candidate_grid g(r, start, model, budget);
+  const detail::candidate_grid g(p, start, model, budget);
   std::optional<route> best = incumbent ? incumbent() : std::nullopt;
   const std::size_t most = best ? best->points.size() > 1 ? best->points.size() - 1 : 0
                                 : g.chords().size() + 1;
@@ -355,7 +356,7 @@ inline route simple_polygon_search(const ring& r, visibility model, std::optiona
         if ((!at || *at == std::make_pair(i, j)) && g.point_in_p(i, j) &&
             detail::sees_all(g.seen_by_point(i, j), g.all_atoms()))
           return route{{{g.xs()[i], g.ys()[j]}}};
-  const std::size_t bound = bounds::chord_packing_bound(r, start);
+  const std::size_t bound = bounds::chord_packing_bound(p, start);
   detail::grid_route_search search(g, reach, budget);
   for (std::size_t segments = std::max<std::size_t>(bound + 1, 1);; ++segments) {
     const bool at_incumbent = best && segments == most;

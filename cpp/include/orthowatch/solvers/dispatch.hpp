@@ -14,6 +14,7 @@
 
 #include "../core/errors.hpp"
 #include "../core/polygon.hpp"
+#include "../core/polygon_with_holes.hpp"
 #include "../core/route.hpp"
 #include "../core/simplicity.hpp"
 #include "../decompose/slabs.hpp"
@@ -166,15 +167,13 @@ inline solution monotone_optimal_solution(const double* xy, std::size_t n,
 // "optimal") or its auto_max_steps (algorithm "auto").
 enum class search_limit { optimal, automatic };
 
-// The search over every route on the grid (a polygon monotone in neither direction), on the
-// caller's own polygon, from `incumbent` when one is known. The search checks that the start
-// is in P.
-inline solution searched_solution(const double* xy, std::size_t n, const solve_options& options,
+// The search over every route on the grid (a polygon monotone in neither direction, or with
+// holes), on the caller's own polygon (validated), from `incumbent` when one is known. The
+// search checks that the start is in P.
+inline solution searched_solution(const polygon& p, const solve_options& options,
                                   const route* incumbent = nullptr,
                                   search_limit limits = search_limit::optimal) {
-  const ring r = ring::from_xy(xy, n);
-  check_simple(r);
-  frame_input in(r, options.start, options.model);
+  frame_input in(p, options.start, options.model);
   in.set_incumbent(incumbent);
   for (const solver_case& row : solver_table()) {
     if (row.method != algorithm::optimal || !takes_model(row.model, options.model)) continue;
@@ -188,6 +187,13 @@ inline solution searched_solution(const double* xy, std::size_t n, const solve_o
   throw std::logic_error("orthowatch: the solver table has no search for simple polygons");
 }
 
+// The caller's own polygon without holes, validated.
+inline polygon checked_polygon(const double* xy, std::size_t n) {
+  ring r = ring::from_xy(xy, n);
+  check_simple(r);
+  return polygon(std::move(r));
+}
+
 // The optimal route: the monotone programmes where they apply, else the search.
 inline solution optimal_solution(const double* xy, std::size_t n, const solve_options& options) {
   try {
@@ -195,14 +201,13 @@ inline solution optimal_solution(const double* xy, std::size_t n, const solve_op
   } catch (const not_monotone_error&) {
     // monotone in neither direction, or not in the frame asked for: the search has no frame
   }
-  return searched_solution(xy, n, options);
+  return searched_solution(checked_polygon(xy, n), options);
 }
 
-// The joined route (any simple polygon, any start in P), on the caller's own polygon.
-inline solution joined_solution(const double* xy, std::size_t n, const solve_options& options) {
-  const ring r = ring::from_xy(xy, n);
-  check_simple(r);
-  const frame_input in(r, options.start, options.model);
+// The joined route (any polygon, holes allowed, any start in P), on the caller's own polygon
+// (validated).
+inline solution joined_solution(const polygon& p, const solve_options& options) {
+  const frame_input in(p, options.start, options.model);
   const solver_case& row = solver_row(algorithm::heuristic, options.model, start_kind::any_point);
   return {*row.run(in, 0), orientation::x, algorithm::heuristic, &row};
 }
@@ -217,9 +222,10 @@ inline solution heuristic_solution(const double* xy, std::size_t n, const solve_
   try {
     paper = paper_solution(xy, n, options);
   } catch (const not_path_polygon_error&) {
-    return joined_solution(xy, n, options);
+    return joined_solution(checked_polygon(xy, n), options);
   } catch (const invalid_start_error&) {
-    return joined_solution(xy, n, options);  // an interior start, or one outside P (it says so)
+    // an interior start, or one outside P (it says so)
+    return joined_solution(checked_polygon(xy, n), options);
   }
   if (!simplify) return *paper;
   paper->found = heuristic::simplified_route(ring::from_xy(xy, n), std::move(paper->found),
@@ -227,6 +233,15 @@ inline solution heuristic_solution(const double* xy, std::size_t n, const solve_
   paper->method = algorithm::heuristic;
   paper->solver = &solver_row(algorithm::heuristic, options.model, start_kind::any);
   return *paper;
+}
+
+// auto's last step: the search's optimum from `best` within auto's steps, else `best`.
+inline solution searched_or(solution best, const polygon& p, const solve_options& options) {
+  try {
+    return searched_solution(p, options, &best.found, search_limit::automatic);
+  } catch (const step_limit_error&) {
+    return best;  // the search did not finish in auto's steps
+  }
 }
 
 }  // namespace detail
@@ -253,12 +268,30 @@ inline solution dispatch(const double* xy, std::size_t n, const solve_options& o
     return detail::heuristic_solution(xy, n, options, simplify);
   }
   solution best = detail::heuristic_solution(xy, n, options, simplify);
-  try {
-    return detail::searched_solution(xy, n, options, &best.found,
-                                     detail::search_limit::automatic);
-  } catch (const step_limit_error&) {
-    return best;  // the search did not finish in auto's steps
+  return detail::searched_or(std::move(best), detail::checked_polygon(xy, n), options);
+}
+
+// Solves a polygon with holes or without. A polygon with holes is never x-monotone and never a
+// path polygon: "paper" refuses it, "heuristic" is the joined route, "optimal" the search, and
+// "auto" the joined route replaced by the search's optimum when the search finishes within its
+// auto_max_steps. Without holes, as above.
+inline solution dispatch(const polygon_view& input, const solve_options& options) {
+  if (input.holes.empty()) return dispatch(input.outer.xy, input.outer.n, options);
+  polygon p = polygon::from_view(input);
+  check_polygon(p);
+  if (options.start && options.method != algorithm::paper) check_in_polygon(p, *options.start);
+  switch (options.method) {
+    case algorithm::paper:
+      throw not_path_polygon_error(
+          invalid_polygon_error::no_vertex,
+          "polygon has holes, so it is neither x-monotone nor a path polygon, and algorithm "
+          "'paper' needs one; 'heuristic', 'optimal' and 'auto' take polygons with holes");
+    case algorithm::heuristic: return detail::joined_solution(p, options);
+    case algorithm::optimal: return detail::searched_solution(p, options);
+    case algorithm::automatic: break;
   }
+  solution joined = detail::joined_solution(p, options);
+  return detail::searched_or(std::move(joined), p, options);
 }
 
 }  // namespace orthowatch

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "../core/polygon.hpp"
+#include "../core/polygon_with_holes.hpp"
 #include "../core/route.hpp"
 #include "../core/visibility.hpp"
 #include "../decompose/slabs.hpp"
@@ -87,18 +88,27 @@ inline const char* guarantee_name(guarantee g) {
 
 // What a row is given: P in the frame it is solved in, the start there, and the model. The
 // slabs and the start check are computed once, on first use, so that several rows share them;
-// a polygon that is not x-monotone makes x_monotone_slabs() throw not_monotone_error.
+// a polygon that is not x-monotone makes x_monotone_slabs() throw not_monotone_error, and so
+// does a polygon with holes (never x-monotone, never a path polygon) asking for its ring.
 class frame_input {
  public:
-  frame_input(const ring& r, std::optional<point> start, visibility model)
-      : ring_(r), start_(start), model_(model) {}
+  frame_input(orthowatch::polygon p, std::optional<point> start, visibility model)
+      : polygon_(std::move(p)), start_(start), model_(model) {}
 
-  const ring& polygon() const { return ring_; }
+  // P, holes included (the rows for any polygon).
+  const orthowatch::polygon& polygon() const { return polygon_; }
+  // P's one ring (the rows for x-monotone polygons and path polygons).
+  const ring& outer_ring() const {
+    if (polygon_.has_holes())
+      throw not_monotone_error(invalid_polygon_error::no_vertex,
+                               "polygon has holes, so it is neither x-monotone nor a path polygon");
+    return polygon_.outer();
+  }
   const std::optional<point>& start() const { return start_; }
   visibility model() const { return model_; }
 
   const slabs& x_monotone_slabs() const {
-    if (!slabs_) slabs_ = decompose_x_monotone(ring_);
+    if (!slabs_) slabs_ = decompose_x_monotone(outer_ring());
     return *slabs_;
   }
   // A covering route already found (by dispatch), for a search to start from; or null.
@@ -106,13 +116,13 @@ class frame_input {
   void set_incumbent(const route* found) { incumbent_ = found; }
   // The start, checked to lie in P (invalid_start_error otherwise).
   point checked_start() const {
-    if (!start_checked_) check_in_polygon(ring_, *start_);
+    if (!start_checked_) check_in_polygon(polygon_, *start_);
     start_checked_ = true;
     return *start_;
   }
 
  private:
-  const ring& ring_;
+  orthowatch::polygon polygon_;  // a copy of a view is a view
   std::optional<point> start_;
   visibility model_;
   mutable std::optional<slabs> slabs_;
@@ -164,10 +174,10 @@ inline std::optional<route> run_axis_start_anywhere(const frame_input& in, std::
 }
 // The paper's x-monotone method validates, decomposes and scans in one pass of its own.
 inline std::optional<route> run_paper_x_monotone(const frame_input& in, std::size_t) {
-  return paper::x_monotone_route(in.polygon(), in.model(), in.start());
+  return paper::x_monotone_route(in.outer_ring(), in.model(), in.start());
 }
 inline std::optional<route> run_paper_path_polygon(const frame_input& in, std::size_t) {
-  return paper::path_polygon_route(in.polygon(), in.model(), in.start());
+  return paper::path_polygon_route(in.outer_ring(), in.model(), in.start());
 }
 // The heuristic refines the paper's route on the caller's polygon (dispatch does that, after
 // the paper's frames are chosen), so its rows have no frame solver of their own.

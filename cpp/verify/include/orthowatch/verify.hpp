@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// orthowatch — exact coverage verification of any orthogonal route in any simple orthogonal
-// polygon, with CGAL's exact kernel and Boolean set operations (target orthowatch::verify).
+// orthowatch — exact coverage verification of any orthogonal route in any orthogonal polygon
+// (holes allowed), with CGAL's exact kernel and Boolean set operations (target orthowatch::verify).
 //
 // The seen region is built as rectangles by coverage/seen_region.hpp (the derivation is there
 // and in docs/theory/exact-verification.md); here it is joined with CGAL's Boolean set operations,
@@ -21,6 +21,7 @@
 #include <vector>
 
 #include <orthowatch/core/polygon.hpp>
+#include <orthowatch/core/polygon_with_holes.hpp>
 #include <orthowatch/core/simplicity.hpp>
 #include <orthowatch/coverage/seen_region.hpp>
 
@@ -198,8 +199,8 @@ inline cgal::point interior_witness(const cgal::polygon_with_holes& piece,
 
 }  // namespace detail
 
-// Checks exactly whether `route` covers the simple orthogonal polygon `r` under `model`.
-// Throws invalid_route_error for a route that is not a route in P.
+// Checks exactly whether `route` covers the valid polygon `p` (check_polygon; holes allowed; a
+// ring converts) under `model`. Throws invalid_route_error for a route that is not a route in P.
 //
 // The work is done strip by strip: P's x-range is cut into vertical strips along cell sides of
 // the vertical decomposition, and in each strip the seen rectangles are joined into one
@@ -210,9 +211,9 @@ inline cgal::point interior_witness(const cgal::polygon_with_holes& piece,
 // bounded number of cells keep the total near-linear. Only a strip that is not full pays for the
 // difference P minus the seen set; the uncovered pieces of all strips are finally joined so that
 // the reported region does not carry the strip cuts.
-inline coverage verify(const ring& r, const std::vector<point>& route, visibility model,
+inline coverage verify(const polygon& p, const std::vector<point>& route, visibility model,
                        std::size_t cells_per_strip = 64) {
-  const seen_region seen(r, route, model);
+  const seen_region seen(p, route, model);
   const vertical_decomposition& d = seen.vertical();
   std::vector<rectangle> cells;
   cells.reserve(d.cells().size());
@@ -250,9 +251,12 @@ inline coverage verify(const ring& r, const std::vector<point>& route, visibilit
     out.uncovered = detail::with_simple_rings(pieces);
     for (const auto& piece : out.uncovered) out.uncovered_area += detail::area_of(piece);
     std::vector<cgal::number> xs, ys;
-    for (std::size_t i = 0; i < r.size(); ++i) {
-      xs.emplace_back(r[i].x);
-      ys.emplace_back(r[i].y);
+    for (std::size_t k = 0; k < p.ring_count(); ++k) {
+      const ring& r = p.ring_at(k);
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        xs.emplace_back(r[i].x);
+        ys.emplace_back(r[i].y);
+      }
     }
     for (const point& p : route) {
       xs.emplace_back(p.x);
@@ -263,8 +267,14 @@ inline coverage verify(const ring& r, const std::vector<point>& route, visibilit
   return out;
 }
 
-// Validates any simple orthogonal polygon (not only x-monotone) as orthowatch does: normalisation,
-// then the O(n log n) simplicity sweep.
+// Validates any orthogonal polygon (not only x-monotone; holes allowed) as orthowatch does:
+// normalisation of every ring, then the O(n log n) sweep for contacts and the holes' places.
+inline polygon valid_polygon(const polygon_view& v) {
+  polygon p = polygon::from_view(v);
+  check_polygon(p);
+  return p;
+}
+
 inline ring simple_orthogonal_ring(const double* xy, std::size_t n) {
   ring r = ring::from_xy(xy, n);
   check_simple(r);

@@ -2,13 +2,15 @@
 // orthowatch — the pieces of the joined route: the vertical decomposition's dual tree cut into
 // the fewest paths, and the polygon each path of cells bounds.
 //
-// The dual tree (cells adjacent when they share a vertical side of positive length) is cut into
-// a minimum path cover by the classic greedy: in post-order every cell joins the paths of at
-// most two of its children that end at the child. Each path of cells is a *piece*: the union of
-// its cells, a polygon inside P whose own dual graph is a path (two cells of one path that
-// share a side are consecutive on it, or the tree would have a cycle). The union can pinch at a
-// corner, where two cells of the path touch at a point only; piece_ring then says so and the
-// caller splits the piece.
+// The dual tree (cells adjacent when they share a vertical side of positive length; with holes
+// the dual graph has cycles, and the tree is a spanning tree of it, found by a depth-first walk)
+// is cut into a minimum path cover by the classic greedy: in post-order every cell joins the
+// paths of at most two of its children that end at the child. Each path of cells is a *piece*:
+// the union of its cells. Without holes it is a polygon inside P whose own dual graph is a path
+// (two cells of one path that share a side are consecutive on it, or the tree would have a
+// cycle). With holes two cells of a path may share a side off the path, where the path closes
+// round a hole; and the union can pinch at a corner, where two cells of the path touch at a
+// point only. piece_ring then says so and the caller splits the piece, down to single cells.
 #pragma once
 
 #include <algorithm>
@@ -100,10 +102,25 @@ inline window shared_window(const cell& a, const cell& b) {
   return {x, std::max(a.y_bottom, b.y_bottom), std::min(a.y_top, b.y_top)};
 }
 
+// True when two cells of the path share a side but are not consecutive on it (only with holes).
+inline bool shares_side_off_path(const vertical_decomposition& d,
+                                 const std::vector<std::size_t>& path) {
+  std::vector<std::size_t> sorted(path);
+  std::sort(sorted.begin(), sorted.end());
+  auto on_path = [&](std::size_t c) { return std::binary_search(sorted.begin(), sorted.end(), c); };
+  for (std::size_t i = 0; i < path.size(); ++i)
+    for (std::size_t n : dual_neighbours(d, path[i])) {
+      const bool consecutive = (i > 0 && path[i - 1] == n) || (i + 1 < path.size() && path[i + 1] == n);
+      if (!consecutive && on_path(n)) return true;
+    }
+  return false;
+}
+
 // The boundary of the union of a path of cells as a counter-clockwise vertex list (collinear
 // vertices included; ring::from_xy removes them), or nothing when the union pinches at a point.
 inline std::optional<std::vector<point>> piece_ring(const vertical_decomposition& d,
                                                     const std::vector<std::size_t>& path) {
+  if (shares_side_off_path(d, path)) return std::nullopt;
   struct edge {
     point from, to;
   };

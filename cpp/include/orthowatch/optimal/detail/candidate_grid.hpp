@@ -5,7 +5,7 @@
 // which atoms every stretch of a chord sees.
 //
 // Everything here is decided on grid indices: P is the closure of the union of its inside
-// cells, so a closed grid edge or grid point is in P iff a cell next to it is inside, and a
+// cells (holes too: they touch nothing, so P is the closure of its interior), so a closed grid edge or grid point is in P iff a cell next to it is inside, and a
 // closed box spanned by a grid point and a cell centre is in P iff every cell it meets in its
 // interior is inside (a prefix-sum count of outside cells). No new coordinate is made.
 // - "axis": a route point on a grid line sees no cell centre (centres are off the lines), so
@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "../../core/polygon.hpp"
+#include "../../core/polygon_with_holes.hpp"
 #include "../../core/visibility.hpp"
 #include "step_limit.hpp"
 
@@ -55,14 +56,14 @@ class candidate_grid {
  public:
   // Throws step_limit_error (through `budget`) when building the grid would take more steps
   // than are left, before any of it is built: a step per cell, and per 64 cell tests.
-  candidate_grid(const ring& r, std::optional<point> start, visibility model,
+  candidate_grid(const polygon& p, std::optional<point> start, visibility model,
                  step_budget& budget)
-      : xs_(coordinates(r, start, true)), ys_(coordinates(r, start, false)) {
+      : xs_(coordinates(p, start, true)), ys_(coordinates(p, start, false)) {
     const std::size_t points = saturated_product(xs_.size(), ys_.size());
     const std::size_t cells = saturated_product(xs_.size() - 1, ys_.size() - 1);
     budget.spend(cells);  // marking and tracing: a few words per cell
     if (model == visibility::rect) budget.spend(saturated_product(points, cells) / 64);
-    mark_inside_cells(r);
+    mark_inside_cells(p);
     trace_chords();
     budget.spend(1 + seen_work() / 64);
     build_seen_sets(model);
@@ -102,10 +103,13 @@ class candidate_grid {
   }
 
  private:
-  static std::vector<double> coordinates(const ring& r, std::optional<point> start, bool x) {
+  static std::vector<double> coordinates(const polygon& p, std::optional<point> start, bool x) {
     std::vector<double> v;
-    v.reserve(r.size() + 1);
-    for (std::size_t i = 0; i < r.size(); ++i) v.push_back(x ? r[i].x : r[i].y);
+    v.reserve(p.vertex_count() + 1);
+    for (std::size_t k = 0; k < p.ring_count(); ++k) {
+      const ring& r = p.ring_at(k);
+      for (std::size_t i = 0; i < r.size(); ++i) v.push_back(x ? r[i].x : r[i].y);
+    }
     if (start) v.push_back(x ? start->x : start->y);
     std::sort(v.begin(), v.end());
     v.erase(std::unique(v.begin(), v.end()), v.end());
@@ -130,15 +134,19 @@ class candidate_grid {
     return at(a1 + 1, b1 + 1) - at(a0, b1 + 1) - at(a1 + 1, b0) + at(a0, b0) == 0;
   }
 
-  // Even-odd rule per row of cells: a vertical edge at column e toggles every cell left of it.
-  void mark_inside_cells(const ring& r) {
+  // Even-odd rule per row of cells: a vertical edge at column e (of any ring) toggles every
+  // cell left of it.
+  void mark_inside_cells(const polygon& p) {
     std::vector<std::uint8_t> toggles(xs_.size() * rows(), 0);
-    for (std::size_t i = 0; i < r.size(); ++i) {
-      const point a = r[i], b = r.at_cyclic(i + 1);
-      if (a.x != b.x) continue;
-      const std::size_t e = rank(xs_, a.x);
-      const std::size_t lo = rank(ys_, std::min(a.y, b.y)), hi = rank(ys_, std::max(a.y, b.y));
-      for (std::size_t row = lo; row < hi; ++row) toggles[e * rows() + row] ^= 1;
+    for (std::size_t k = 0; k < p.ring_count(); ++k) {
+      const ring& r = p.ring_at(k);
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        const point a = r[i], b = r.at_cyclic(i + 1);
+        if (a.x != b.x) continue;
+        const std::size_t e = rank(xs_, a.x);
+        const std::size_t lo = rank(ys_, std::min(a.y, b.y)), hi = rank(ys_, std::max(a.y, b.y));
+        for (std::size_t row = lo; row < hi; ++row) toggles[e * rows() + row] ^= 1;
+      }
     }
     atom_.assign(columns() * rows(), no_chord);
     for (std::size_t row = 0; row < rows(); ++row) {

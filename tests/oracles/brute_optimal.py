@@ -1,12 +1,17 @@
-"""Exact brute-force optimal watchman routes (minimum bends, then minimum length).
+"""Exact brute-force optimal watchman routes (minimum bends, then minimum length), in
+orthogonal polygons with or without holes.
 
 Independent of the solver: standard library (``fractions``, ``math``) and numpy only; it never
-imports ``orthowatch``.  It reuses the parsing/normalisation helpers of ``brute_coverage`` (same
-test directory) so both brute forces read polygons identically.  Definitions follow
-docs/definitions.md: P is the closed region; ``"rect"``: p sees q iff the closed axis-parallel
-rectangle with diagonal pq lies in P; ``"axis"``: p sees q iff pq is horizontal or vertical and
-lies in P; a route is an orthogonal polyline in P (a single point is a route); bends = direction
-changes, a U-turn counting as one; a zero-length segment is not a segment.
+imports ``orthowatch``.  It reuses the parsing/validation helpers of ``brute_coverage`` (same
+test directory) so both brute forces read polygons identically: a ``polygon`` is a sequence of
+vertices (no holes) or a mapping ``{"vertices": outer_ring, "holes": [ring, ...]}``, validated
+and normalised as described there (every hole strictly inside the outer ring, no two rings
+touching; ValueError otherwise).  Definitions follow docs/definitions.md: P is the closed
+region (with holes: the closed outer region minus the open hole interiors); ``"rect"``: p sees q
+iff the closed axis-parallel rectangle with diagonal pq lies in P; ``"axis"``: p sees q iff pq is
+horizontal or vertical and lies in P; a route is an orthogonal polyline in P (a single point is
+a route; it may run along a hole's boundary, never through a hole); bends = direction changes, a
+U-turn counting as one; a zero-length segment is not a segment.
 
 API
 ---
@@ -15,7 +20,8 @@ API
     in the fixed variant), ``length`` (``Fraction``) the minimum length among covering routes
     with that many bends, and ``route`` one such route: a list of ``(Fraction, Fraction)``
     points with no repeated consecutive point and no straight middle point, so
-    ``bends == max(len(route) - 2, 0)``.  ``start`` must be a point of P.
+    ``bends == max(len(route) - 2, 0)``.  ``start`` must be a point of P (on the outer ring,
+    on a hole's boundary or inside; not in a hole's interior).
     Raises ValueError for a bad polygon / visibility / start, and for ``max_bends`` too small.
 ``candidate_coordinates(polygon, start=None) -> (xs, ys)``
     The candidate coordinate values (sorted Fractions) used for route vertices.
@@ -24,10 +30,11 @@ API
 
 Candidate set
 -------------
-F_x = the polygon's x-values (plus the start's x in the fixed variant); C_x = F_x plus the
-midpoint of every two consecutive polygon x-values.  Same for y.  Routes searched: all routes
-whose vertices lie on C_x x C_y.  Assumption: in the fixed variant the start's coordinates are
-candidates (they are added), so the route can begin at the start exactly.
+F_x = the x-values of all rings of the polygon, outer ring and holes (plus the start's x in the
+fixed variant); C_x = F_x plus the midpoint of every two consecutive polygon x-values.  Same
+for y.  Routes searched: all routes whose vertices lie on C_x x C_y.  Assumption: in the fixed
+variant the start's coordinates are candidates (they are added), so the route can begin at the
+start exactly.
 
 Why the candidate set loses nothing (both models, both variants)
 ---------------------------------------------------------------
@@ -40,7 +47,10 @@ times the same for y -- and R(t') the route with the coordinates t replaced by t
 
 1. Invariance on Omega.  For t' in Omega there are increasing piecewise-linear bijections
    h_x, h_y of the reals fixing F_x (resp. F_y) pointwise with h(t) = t'.  H = h_x x h_y maps
-   every closed cell of the F-grid onto itself, and P is a union of such cells, so H(P) = P; H
+   every closed cell of the F-grid onto itself, and P is a union of such cells (every ring
+   edge lies on F-grid lines, so each open cell is in int P or misses P, and P, the closure of
+   its interior since no two rings touch -- brute_coverage point 1 -- is the union of the closed
+   cells of its interior cells; the holes are unions of cells too), so H(P) = P; H
    maps closed axis-parallel rectangles and axis-parallel segments onto such, with
    H(rect(p, q)) = rect(H p, H q).  Hence p sees q iff H p sees H q, in both models, so
    R(t') = H(R) lies in P and its seen set is H(P) = P: it covers.  H keeps the direction of
@@ -74,13 +84,16 @@ length 8 is only an infimum.
 
 Exact coverage test
 -------------------
-Take the doubled grid of C (index 2i: the line C[i], 2i+1: the open gap (C[i], C[i+1])).  For a
-route with coordinates in C: (a) it covers P iff every open cell of the C-grid that lies in P is
-seen: the unseen set is relatively open in P (the set of pairs (p, q) with p on the compact route
-and p seeing q is closed), so if it is not empty it contains an interior point of P and then
-points of some open C-cell; (b) seeing is constant on an open C-cell, because the cell lies in a
-single face of the (coarser) doubled grid of polygon + route coordinates, on which
-brute_coverage's argument shows coverage is constant -- so testing the cell's centre is exact.
+Take the doubled grid of C (index 2i: the line C[i], 2i+1: the open gap (C[i], C[i+1])).  Faces
+in P are found as in brute_coverage (interior cells by the parity of the vertical edges of all
+rings, then a 3x3 dilation), exact with holes by its point 1.  For a route with coordinates in
+C: (a) it covers P iff every open cell of the C-grid that lies in P is seen: the unseen set is
+relatively open in P (the set of pairs (p, q) with p on the compact route and p seeing q is
+closed), so if it is not empty it contains an interior point of P (P is the closure of its
+interior, also with holes, as no two rings touch) and then points of some open C-cell; (b)
+seeing is constant on an open C-cell, because the cell lies in a single face of the (coarser)
+doubled grid of polygon + route coordinates, on which brute_coverage's argument shows coverage
+is constant -- so testing the cell's centre is exact.
 The seen set of a union is the union of seen sets, and every route is a union of closed
 *pieces*: candidate points and elementary segments between consecutive candidate values on a
 candidate line.  Each piece's seen set (a bitset over the open C-cells in P) is computed once
@@ -88,7 +101,8 @@ per polygon with brute_coverage's clamping rule: under "rect" the centre q sees 
 rect(q, clamp(q, s)) lies in P (every rect(q, p), p in s, contains it), under "axis" iff the
 clamped point shares a coordinate with q and the segment between them lies in P; the closed
 rectangle meets exactly the faces of its index box, answered by a 2D prefix sum of outside
-faces.  A route covers iff the OR of its pieces' bitsets is the all-cells mask.
+faces (the open faces inside a hole are outside faces, so a rectangle or segment across a hole
+is rejected).  A route covers iff the OR of its pieces' bitsets is the all-cells mask.
 
 Search
 ------
@@ -111,6 +125,24 @@ bound over the per-visit options sorted by length.  Dead states (no covering lea
 memoised.  A float-variant route and its reverse are the same route, so only chord sequences
 with c_0 <= c_m are solved exactly.  All lengths are exact integers after scaling the
 candidate coordinates by the lcm of their denominators.
+
+Holes
+-----
+Nothing in the search assumes that P is simply connected.  Chords are the maximal runs of in-P
+faces along a candidate line, i.e. the components of line ∩ P; a line through a hole simply has
+several chords (each ends on the hole's boundary), and a visit, being a connected piece of route
+in P on one line, lies in one of them.  The chord graph (chords meeting at a candidate point)
+is built from the points, not from the boundary's order, and the reach sets are breadth-first
+searches in it, which are upper bounds whatever its shape.  The chord graph is connected: P is
+connected (a closed region minus the open interiors of disjoint closed holes inside it) and the
+union of the closed C-cells in P, so the boundaries of these cells, which lie on chords, form a
+connected set.  Hence the default ``max_bends`` = 4 * (number of chords) + 8 is never reached: a
+depth-first walk of a spanning tree of the chord graph, covering each chord completely on its
+first visit (at most 2 reversals) and passing straight on the later ones, has at most 2m - 2
+turns and 2m reversals for m chords, and a route through every candidate point sees P (a point
+q of P lies in a closed C-cell inside P; under "rect" a corner of the cell sees q, under "axis"
+q sees the point below it on the cell's bottom edge).  The start is validated against the faces
+in P, so a start inside a hole is a ValueError.
 """
 
 from __future__ import annotations
@@ -121,7 +153,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from tests.oracles.brute_coverage import _check_simple, _normalise_polygon, _points
+from tests.oracles.brute_coverage import _parse_polygon, _points
 
 __all__ = ["optimum", "candidate_coordinates", "route_bends", "route_length"]
 
@@ -170,17 +202,18 @@ def route_bends(route) -> int:
     return max(len(_simplify(pts)) - 2, 0)
 
 
-def _ring(polygon):
-    ring = _normalise_polygon(_points(polygon, "polygon"))
-    X = sorted({p[0] for p in ring})
-    Y = sorted({p[1] for p in ring})
-    xi = {x: i for i, x in enumerate(X)}
-    yi = {y: j for j, y in enumerate(Y)}
-    _check_simple(
-        np.array([xi[p[0]] for p in ring], dtype=np.int64),
-        np.array([yi[p[1]] for p in ring], dtype=np.int64),
-    )
-    return ring
+def _rings(polygon):
+    """The normalised, validated rings of P as a tuple of tuples: outer ring first, then the
+    holes (brute_coverage._parse_polygon: same input forms, same checks, same messages)."""
+    return tuple(tuple(ring) for ring in _parse_polygon(polygon))
+
+
+def _xs(rings):
+    return [p[0] for ring in rings for p in ring]
+
+
+def _ys(rings):
+    return [p[1] for ring in rings for p in ring]
 
 
 def _candidates(values, extra, midpoints=True):
@@ -195,11 +228,11 @@ def _candidates(values, extra, midpoints=True):
 
 def candidate_coordinates(polygon, start=None):
     """(C_x, C_y): sorted Fraction candidate values for route vertex coordinates."""
-    ring = _ring(polygon)
+    rings = _rings(polygon)
     s = None if start is None else _points([start], "start")[0]
     return (
-        _candidates([p[0] for p in ring], None if s is None else s[0]),
-        _candidates([p[1] for p in ring], None if s is None else s[1]),
+        _candidates(_xs(rings), None if s is None else s[0]),
+        _candidates(_ys(rings), None if s is None else s[1]),
     )
 
 
@@ -210,21 +243,22 @@ class _Instance:
     """Grid, piece bitsets, chords, interval bitsets and reach sets of one (polygon, model,
     candidate set)."""
 
-    def __init__(self, ring, visibility, CX, CY):
+    def __init__(self, rings, visibility, CX, CY):
         self.CX, self.CY = CX, CY
         nx, ny = len(CX), len(CY)
         U, V = 2 * nx - 1, 2 * ny - 1
         xi = {x: i for i, x in enumerate(CX)}
         yi = {y: j for j, y in enumerate(CY)}
-        px = np.array([xi[p[0]] for p in ring], dtype=np.int64)
-        py = np.array([yi[p[1]] for p in ring], dtype=np.int64)
 
-        # Interior cells of the C-grid by parity of vertical edges to the left.
-        qx, qy = np.roll(px, -1), np.roll(py, -1)
-        vert = px == qx
+        # Interior cells of the C-grid by parity of the vertical edges of all rings to the left.
         D = np.zeros((nx, ny), dtype=np.int64)
-        np.add.at(D, (px[vert], np.minimum(py, qy)[vert]), 1)
-        np.add.at(D, (px[vert], np.maximum(py, qy)[vert]), 1)
+        for ring in rings:
+            px = np.array([xi[p[0]] for p in ring], dtype=np.int64)
+            py = np.array([yi[p[1]] for p in ring], dtype=np.int64)
+            qx, qy = np.roll(px, -1), np.roll(py, -1)
+            vert = px == qx
+            np.add.at(D, (px[vert], np.minimum(py, qy)[vert]), 1)
+            np.add.at(D, (px[vert], np.maximum(py, qy)[vert]), 1)
         cells = (np.cumsum(np.cumsum(D, axis=1), axis=0) & 1)[: nx - 1, : ny - 1].astype(bool)
         F = np.zeros((U + 2, V + 2), dtype=bool)
         F[2:-1:2, 2:-1:2] = cells
@@ -631,11 +665,11 @@ def _visit_path(x, kind, p, q, l, r):
 _CACHE: "OrderedDict[tuple, _Instance]" = OrderedDict()
 
 
-def _instance(ring, visibility, CX, CY):
-    key = (tuple(ring), visibility, tuple(CX), tuple(CY))
+def _instance(rings, visibility, CX, CY):
+    key = (rings, visibility, tuple(CX), tuple(CY))
     inst = _CACHE.get(key)
     if inst is None:
-        inst = _Instance(ring, visibility, CX, CY)
+        inst = _Instance(rings, visibility, CX, CY)
         _CACHE[key] = inst
         if len(_CACHE) > 64:
             _CACHE.popitem(last=False)
@@ -659,11 +693,11 @@ def optimum(polygon, visibility: str = "rect", start=None, max_bends=None, *,
     """
     if visibility not in _VISIBILITIES:
         raise ValueError(f"visibility must be one of {_VISIBILITIES}, not {visibility!r}")
-    ring = _ring(polygon)
+    rings = _rings(polygon)
     s = None if start is None else _points([start], "start")[0]
-    CX = _candidates([p[0] for p in ring], None if s is None else s[0], midpoints)
-    CY = _candidates([p[1] for p in ring], None if s is None else s[1], midpoints)
-    inst = _instance(ring, visibility, CX, CY)
+    CX = _candidates(_xs(rings), None if s is None else s[0], midpoints)
+    CY = _candidates(_ys(rings), None if s is None else s[1], midpoints)
+    inst = _instance(rings, visibility, CX, CY)
     sp = None
     if s is not None:
         su, sv = 2 * CX.index(s[0]) if s[0] in CX else -1, 2 * CY.index(s[1]) if s[1] in CY else -1

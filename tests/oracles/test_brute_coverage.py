@@ -1,7 +1,10 @@
 """Tests of the brute-force coverage checker tests/oracles/brute_coverage.py.
 
 Every expected answer is worked out by hand in the test (comments give the reasoning) or by an
-independent slow oracle on a fine rational sample grid.  orthowatch is deliberately not imported.
+independent slow oracle on a fine rational sample grid, for polygons with holes too (hand cases
+around a pillar, the validation errors of each defect, random polygons of
+tests/support/holed_shapes.py against a sample-grid oracle).  orthowatch is deliberately not
+imported.
 """
 
 from __future__ import annotations
@@ -14,6 +17,7 @@ import pytest
 
 from tests.oracles.brute_coverage import covers, route_inside, uncovered_witness
 from tests.oracles.polyominoes import point_in_polygon, random_polyomino, trace, valid_polyomino
+from tests.support.holed_shapes import holed_cells, in_polygon
 from tests.support.shapes import COMB, PLUS, RECT, STAIR, U_POLY, Z_POLY
 
 
@@ -583,3 +587,308 @@ def test_speed_sanity_eight_slabs():
         assert route_inside(poly, zig)
         for vis in ("rect", "axis"):
             assert covers(poly, zig, vis) == (uncovered_witness(poly, zig, vis) is None)
+
+
+# ============================================================================ polygons with holes
+#
+# P = the closed outer region minus the open hole interiors (module docstring).  PILLAR is the
+# 3x3 square with a 1x1 pillar in the middle: P is the union of the four closed strips
+# bottom [0,3]x[0,1], top [0,3]x[2,3], left [0,1]x[0,3] and right [2,3]x[0,3].
+
+PILLAR = {"vertices": [(0, 0), (3, 0), (3, 3), (0, 3)], "holes": [[(1, 1), (1, 2), (2, 2), (2, 1)]]}
+PILLAR_PIECES = [(0, 3, 0, 1), (0, 3, 2, 3), (0, 1, 0, 3), (2, 3, 0, 3)]
+
+
+def test_pillar_single_corner_point_does_not_cover():
+    # "rect": a rectangle with corner (0, 0) lies in P iff it lies in the bottom or the left
+    # strip (otherwise it contains the pillar's interior point near (1, 1) + (e, e)).  So (0, 0)
+    # sees exactly those strips, and the unseen points are those with x > 1 and y > 1: the
+    # L-shaped part of P behind the pillar.
+    assert route_inside(PILLAR, [(0, 0)])
+    assert not covers(PILLAR, [(0, 0)], "rect")
+    w = assert_witness(PILLAR, [(0, 0)], "rect", PILLAR_PIECES,
+                       lambda w: w[0] > 1 and w[1] > 1)  # fmt: skip
+    assert w[0] >= 2 or w[1] >= 2  # not in the pillar: behind it
+    # "axis": (0, 0) sees the lines x = 0 and y = 0 only.
+    assert not covers(PILLAR, [(0, 0)], "axis")
+    assert_witness(PILLAR, [(0, 0)], "axis", PILLAR_PIECES, lambda w: w[0] != 0 and w[1] != 0)
+    # Every corner of P is alike.  The pillar's corner (1, 1) sees the bottom and left strips
+    # under "rect" and, like (0, 0), misses every point with x > 1 and y > 1: the rectangle
+    # [1, qx] x [1, qy] contains pillar points near (1, 1).
+    for c in [(3, 0), (3, 3), (0, 3), (1, 1)]:
+        assert not covers(PILLAR, [c], "rect") and not covers(PILLAR, [c], "axis"), c
+    assert_witness(PILLAR, [(1, 1)], "rect", PILLAR_PIECES, lambda w: w[0] > 1 and w[1] > 1)
+
+
+def test_pillar_routes_that_cover():
+    # "rect": a point of a strip sees the whole strip (a convex subset of P); (1, 1) is in the
+    # bottom and left strips, (2, 2) in the top and right ones, so a route through both covers.
+    # The shortest such route runs along the pillar: (1,1) -> (2,1) -> (2,2).
+    for route in ([(1, 1), (2, 1), (2, 2)], [(2, 2), (1, 2), (1, 1)],
+                  [(0, 0), (0, 2), (2, 2)], [(0.5, 0.5), (2.5, 0.5), (2.5, 2.5)]):  # fmt: skip
+        assert route_inside(PILLAR, route), route
+        assert covers(PILLAR, route, "rect"), route
+        assert uncovered_witness(PILLAR, route, "rect") is None
+    # The loop along the outer walls: every vertical chord ({x} x [0,3] for x in [0,1] or
+    # [2,3]; {x} x [0,1] and {x} x [2,3] for x in (1,2)) contains a point of the bottom or top
+    # wall, so it covers under "axis", and under "rect" it contains (0,0) and (3,3), which see
+    # the four strips.
+    walls = [(0, 0), (3, 0), (3, 3), (0, 3), (0, 0)]
+    assert covers(PILLAR, walls, "axis") and covers(PILLAR, walls, "rect")
+    # "axis", short routes: y = 1 from x = 0 to 3 meets every vertical chord except the upper
+    # ones {x} x [2,3], x in (1,2); their points (x, y), y in (2,3], lie on the horizontal
+    # chords [0,3] x {y}, which the climb x = 3, y in [1,3] meets.  Likewise (0,0) -> (0,2) ->
+    # (3,2): y = 2 meets every vertical chord but the lower ones over (1,2), whose points have
+    # the chords [0,3] x {y}, y in [0,1), met by x = 0.
+    for route in ([(0, 1), (3, 1), (3, 3)], [(0, 0), (0, 2), (3, 2)]):
+        assert covers(PILLAR, route, "axis"), route
+    # Without the climb, the top middle (1,2) x (2,3] is unseen.
+    assert_witness(PILLAR, [(0, 1), (3, 1), (3, 2)], "axis", PILLAR_PIECES,
+                   lambda w: 1 < w[0] < 2 and w[1] > 2)  # fmt: skip
+
+
+def test_pillar_loop_around_the_hole():
+    # The pillar's own boundary is a route (on the boundary of P).  Under "rect" it contains
+    # (1,1) and (2,2), so it covers.  Under "axis" a point q sees it iff q's vertical chord or
+    # horizontal chord meets the square [1,2]^2: the chords at x in [1,2] or y in [1,2] do (a
+    # chord at x in (1,2) ends on the pillar), the others are the full lines [0,3] at
+    # x, y outside [1,2].  So the unseen points are the four corner squares.
+    loop = [(1, 1), (2, 1), (2, 2), (1, 2), (1, 1)]
+    assert route_inside(PILLAR, loop)
+    assert covers(PILLAR, loop, "rect")
+    assert not covers(PILLAR, loop, "axis")
+    assert_witness(PILLAR, loop, "axis", PILLAR_PIECES,
+                   lambda w: not 1 <= w[0] <= 2 and not 1 <= w[1] <= 2)  # fmt: skip
+
+
+def test_pillar_route_along_one_side_of_the_hole():
+    # x = 1, y in [0, 3]: along the left wall of the pillar, a valid route.  Under "rect" a
+    # point q with x >= 2 and 1 < y < 2 (right of the pillar) is unseen: every rectangle from q
+    # to a point (1, y') contains (3/2, q_y), inside the pillar.  Every other q is seen from
+    # (1, q_y) (a horizontal segment in a strip) or lies in the left strip.
+    route = [(1, 0), (1, 3)]
+    assert route_inside(PILLAR, route)
+    assert not covers(PILLAR, route, "rect")
+    assert_witness(PILLAR, route, "rect", PILLAR_PIECES, lambda w: w[0] >= 2 and 1 < w[1] < 2)
+
+
+def test_route_through_a_hole_is_not_a_route():
+    # A segment across the pillar, a point inside it, a segment ending inside it: none lies in
+    # P, so route_inside and covers say False and uncovered_witness raises ValueError (there is
+    # no valid route to witness against).  The same segment stopped at the pillar's wall is fine.
+    for route in ([(0, 1.5), (3, 1.5)], [(1.5, 1.5)], [(1.5, 0), (1.5, 1.5)],
+                  [(0, 0), (0, 1.5), (1.5, 1.5), (1.5, 3)]):  # fmt: skip
+        assert not route_inside(PILLAR, route), route
+        for vis in ("rect", "axis"):
+            assert not covers(PILLAR, route, vis), route
+            with pytest.raises(ValueError):
+                uncovered_witness(PILLAR, route, vis)
+    assert route_inside(PILLAR, [(0, 1.5), (1, 1.5)])
+    assert route_inside(PILLAR, [(1.5, 0), (1.5, 1)])
+
+
+def test_two_holes_and_a_non_convex_outer_ring():
+    # Outer L (0,0),(5,0),(5,3),(3,3),(3,5),(0,5) with the pillar [1,2]^2.  It is the union of
+    # the convex pieces [0,5]x[0,1], [0,1]x[0,5], [0,3]x[2,5] and [2,5]x[0,3]; (1,1) lies in
+    # the first two, (2,1) in the fourth, (1,2) in the third, so (2,1) -> (1,1) -> (1,2) covers
+    # under "rect"; dropping (1,2) leaves the part above the pillar with 1 < x < 2 unseen (a
+    # rectangle from there to a point with y <= 1 crosses the pillar, and so does one to a point
+    # of the route with x <= 1 or x >= 2 -- all route points have y <= 1 or x <= 1).
+    L = {"vertices": [(0, 0), (5, 0), (5, 3), (3, 3), (3, 5), (0, 5)],
+         "holes": [[(1, 1), (2, 1), (2, 2), (1, 2)]]}  # fmt: skip
+    assert covers(L, [(2, 1), (1, 1), (1, 2)], "rect")
+    w = uncovered_witness(L, [(2, 1), (1, 1), (1, 1.5)], "rect")
+    assert w is not None and 1 < w[0] < 2 and w[1] > 2
+    # Two pillars in [0,5]x[0,3]: the middle column [2,3]x[0,3] between them is seen under
+    # "rect" only from points with 2 <= x <= 3 for its middle part; a route from (1,1) to (4,1)
+    # passes there.  Stopping at x = 3.5 leaves [4,5] x (1,2) unseen: a rectangle from there to
+    # a route point (all have x <= 3.5) contains points of pillar 2 at the height of q.
+    two = {"vertices": [(0, 0), (5, 0), (5, 3), (0, 3)],
+           "holes": [[(1, 1), (2, 1), (2, 2), (1, 2)], [(3, 1), (4, 1), (4, 2), (3, 2)]]}
+    assert covers(two, [(4, 1), (1, 1), (1, 2)], "rect")
+    assert_witness(two, [(3.5, 1), (1, 1), (1, 2)], "rect", [(0, 5, 0, 1), (0, 5, 2, 3)] + [
+        (a, a + 1, 0, 3) for a in (0, 2, 4)], lambda w: w[0] >= 4 and 1 < w[1] < 2)
+    # A route from the left column to the right one through the band 1 < y < 2 would cross
+    # both pillars.
+    assert not route_inside(two, [(0.5, 1.5), (4.5, 1.5)])
+
+
+def test_holes_input_forms():
+    # Either orientation per ring, a closing copy, collinear middle vertices, rotated starts,
+    # numpy arrays, tuples, Fractions, floats; the mapping without holes is the plain polygon.
+    sq = [(0, 0), (3, 0), (3, 3), (0, 3)]
+    pil = [(1, 1), (1, 2), (2, 2), (2, 1)]
+    variants = [
+        PILLAR,
+        {"vertices": sq[::-1], "holes": [pil[::-1]]},
+        {"vertices": sq + [sq[0]], "holes": [pil + [pil[0]]]},
+        {"vertices": [(0, 0), (1.5, 0), (3, 0), (3, 3), (0, 3), (0, 1)],
+         "holes": [[(1, 1), (1, 1.5), (1, 2), (2, 2), (2, 1), (1.5, 1)]]},
+        {"vertices": sq[2:] + sq[:2], "holes": (tuple(pil[1:] + pil[:1]),)},
+        {"vertices": np.array(sq, dtype=float), "holes": np.array([pil], dtype=np.int64)},
+        {"holes": [[(Fr(x), Fr(y)) for x, y in pil]], "vertices": [(Fr(x), Fr(y)) for x, y in sq]},
+    ]
+    for poly in variants:
+        assert covers(poly, [(1, 1), (2, 1), (2, 2)], "rect")
+        assert not covers(poly, [(1, 1), (2, 1), (2, 1.5)], "rect")
+        assert covers(poly, [(0, 1), (3, 1), (3, 3)], "axis")
+        assert not route_inside(poly, [(1.5, 1.5)])
+    for poly in ({"vertices": sq}, {"vertices": sq, "holes": []}, sq):
+        assert covers(poly, [(1.5, 1.5)], "rect")  # no pillar: a point sees the square
+        assert route_inside(poly, [(0, 1.5), (3, 1.5)])
+
+
+HOLE_ERRORS = [
+    # (polygon, fragments the message must contain)
+    ({"vertices": [(0, 0), (3, 0), (3, 3), (0, 3)], "holes": [[(4, 1), (5, 1), (5, 2), (4, 2)]]},
+     ["ring 1", "not inside the outer ring", "vertex 0"]),  # hole outside
+    ({"vertices": [(0, 0), (3, 0), (3, 3), (0, 3)], "holes": [[(2, 1), (4, 1), (4, 2), (2, 2)]]},
+     ["ring 1", "touches or crosses the outer ring", "vertex"]),  # hole crossing the outer ring
+    ({"vertices": [(0, 0), (3, 0), (3, 3), (0, 3)], "holes": [[(1, 1), (3, 1), (3, 2), (1, 2)]]},
+     ["ring 1", "touches or crosses the outer ring"]),  # touching along an edge
+    ({"vertices": [(0, 0), (4, 0), (4, 2), (2, 2), (2, 4), (0, 4)],
+      "holes": [[(1, 1), (2, 1), (2, 2), (1, 2)]]},
+     ["ring 1", "touches or crosses the outer ring"]),  # touching at a point: a reflex corner
+    ({"vertices": [(0, 0), (4, 0), (4, 4), (0, 4)],
+      "holes": [[(1, 1), (2, 1), (2, 2), (1, 2)], [(2, 2), (3, 2), (3, 3), (2, 3)]]},
+     ["ring 2", "touches or crosses hole 1"]),  # two holes touching at a point
+    ({"vertices": [(0, 0), (5, 0), (5, 3), (0, 3)],
+      "holes": [[(1, 1), (2, 1), (2, 2), (1, 2)], [(2, 1), (4, 1), (4, 2), (2, 2)]]},
+     ["ring 2", "touches or crosses hole 1"]),  # two holes sharing an edge
+    ({"vertices": [(0, 0), (5, 0), (5, 3), (0, 3)],
+      "holes": [[(1, 1), (3, 1), (3, 2), (1, 2)], [(2, 1.5), (4, 1.5), (4, 1.7), (2, 1.7)]]},
+     ["ring 2", "touches or crosses hole 1"]),  # two holes overlapping
+    ({"vertices": [(0, 0), (6, 0), (6, 6), (0, 6)],
+      "holes": [[(1, 1), (5, 1), (5, 5), (1, 5)], [(2, 2), (3, 2), (3, 3), (2, 3)]]},
+     ["ring 2", "lies inside hole 1"]),  # nested: hole 2 inside hole 1
+    ({"vertices": [(0, 0), (6, 0), (6, 6), (0, 6)],
+      "holes": [[(2, 2), (3, 2), (3, 3), (2, 3)], [(1, 1), (5, 1), (5, 5), (1, 5)]]},
+     ["ring 1", "lies inside hole 2"]),  # nested the other way round
+    ({"vertices": [(1, 1), (2, 1), (2, 2), (1, 2)], "holes": [[(0, 0), (3, 0), (3, 3), (0, 3)]]},
+     ["ring 1", "not inside the outer ring"]),  # the "hole" encloses the outer ring
+    ({"vertices": [(0, 0), (3, 0), (3, 3), (0, 3)], "hole": [[(1, 1), (2, 1), (2, 2), (1, 2)]]},
+     ["unknown key", "'hole'"]),
+    ({"vertices": [(0, 0), (3, 0), (3, 3), (0, 3)], "holes": [], "name": "x"},
+     ["unknown key", "'name'"]),
+    ({"holes": [[(1, 1), (2, 1), (2, 2), (1, 2)]]}, ["'vertices'"]),
+    ({"vertices": [(0, 0), (3, 0), (3, 3), (0, 3)], "holes": 5}, ["'holes'"]),
+    ({"vertices": [(0, 0), (3, 0), (3, 3), (0, 3)], "holes": [[(1, 1), (1, 1), (2, 1), (2, 2),
+                                                               (1, 2.5)]]},
+     ["ring 1", "vertex 3", "not axis-parallel"]),  # the index is the caller's (after a repeat)
+    ({"vertices": [(0, 0), (3, 0), (3, 3), (0, 3)],
+      "holes": [[(1, 1), (2, 1), (2, 2), (2.5, 2), (2, 2), (1, 2)]]},
+     ["ring 1", "turns back", "vertex 3"]),  # a spike in a hole
+    ({"vertices": [(0, 0), (9, 0), (9, 9), (0, 9)],
+      "holes": [[(1, 1), (3, 1), (3, 3), (2, 3), (2, 0.5), (1, 0.5)]]},
+     ["ring 1", "not simple"]),  # a self-crossing hole
+    ({"vertices": [(0, 0), (3, 0), (3, 3), (0, 3)], "holes": [[(1, 1), (2, 1), (2, 1)]]},
+     ["ring 1", "at least 4 vertices"]),
+    ({"vertices": [(0, 0), (3, 0), (3, 3), (1, 3), (1, -1), (0, -1)],
+      "holes": [[(1.5, 1), (2, 1), (2, 2), (1.5, 2)]]},
+     ["ring 0", "not simple"]),  # a bad outer ring is named too
+]
+
+
+@pytest.mark.parametrize("poly, fragments", HOLE_ERRORS)
+def test_holes_validation(poly, fragments):
+    for call in (lambda: covers(poly, [(0, 0)], "rect"),
+                 lambda: uncovered_witness(poly, [(0, 0)], "axis"),
+                 lambda: route_inside(poly, [(0, 0)])):  # fmt: skip
+        with pytest.raises(ValueError) as info:
+            call()
+        for f in fragments:
+            assert f in str(info.value), (f, str(info.value))
+
+
+# A slow oracle for holed polygons: the generator's polygons are unions of closed unit cells
+# (tests/support/holed_shapes.py), routes have integer vertices, and the sample grid is the
+# half-integers (units of 1/2).  Exact for the same reasons as Oracle above, one level coarser:
+# every face of the checker's doubled grid (integer lines, open unit intervals) holds a
+# half-integer point; a closed rectangle with half-integer corners that meets the outside of P
+# (a union of open unit cells, open unit edges and integer points) meets it in a sample point;
+# the clamp of a sample point onto a route segment with integer ends is a sample point.
+# Membership is "in a closed cell of P", cross-checked at every sample point with exact
+# point-in-polygon against the rings (in the outer ring, not strictly inside a hole).
+
+
+class HoledOracle(Oracle):
+    def __init__(self, cells, polygon):
+        xs = [c[0] for c in cells]
+        ys = [c[1] for c in cells]
+        self.W, self.H = max(xs) + 2, max(ys) + 2
+        n, m = 2 * self.W + 1, 2 * self.H + 1
+        M = np.zeros((n, m), dtype=bool)
+        for i, j in cells:
+            M[2 * i : 2 * i + 3, 2 * j : 2 * j + 3] = True
+        doubled = {"vertices": [(2 * x, 2 * y) for x, y in polygon["vertices"]],
+                   "holes": [[(2 * x, 2 * y) for x, y in h] for h in polygon["holes"]]}
+        for a in range(n):
+            for b in range(m):
+                assert M[a, b] == in_polygon((a, b), doubled), (a, b)
+        self.M = M
+
+
+def random_integer_route(rng, oracle, inside_bias, segments):
+    """A random orthogonal route with integer vertices, in units of 1/2."""
+    pts = [(a, b) for a in range(0, 2 * oracle.W + 1, 2) for b in range(0, 2 * oracle.H + 1, 2)
+           if oracle.inside(a, b)]  # fmt: skip
+    route = [rng.choice(pts)]
+    for _ in range(segments):
+        for _attempt in range(10):
+            a, b = route[-1]
+            if rng.random() < 0.5:
+                q = (2 * rng.randint(0, oracle.W), b)
+            else:
+                q = (a, 2 * rng.randint(0, oracle.H))
+            if q == route[-1]:
+                continue
+            if rng.random() > inside_bias or oracle.route_inside([route[-1], q]):
+                route.append(q)
+                break
+    return route
+
+
+def test_holed_random_against_oracle():
+    rng = random.Random(20250101)
+    stats = {"cover": 0, "nocover": 0, "outside": 0}
+    for case in range(72):
+        polygon, cells = holed_cells(rng, holes=1 + case % 3)
+        oracle = HoledOracle(cells, polygon)
+        vis = ("rect", "axis")[case % 2]
+        # short routes (rarely inside everything), long walks (often covering under "rect")
+        long = case % 3 != 0
+        route2 = random_integer_route(rng, oracle, 1.0 if long else 0.6,
+                                      rng.randint(8, 30) if long else rng.randint(0, 4))
+        route = [(a // 2, b // 2) for a, b in route2]
+        inside = oracle.route_inside(route2)
+        assert route_inside(polygon, route) == inside, (polygon, route)
+        if not inside:
+            stats["outside"] += 1
+            assert not covers(polygon, route, vis)
+            with pytest.raises(ValueError):
+                uncovered_witness(polygon, route, vis)
+            continue
+        bad = oracle.unseen(route2, vis)
+        expected = not bad
+        assert covers(polygon, route, vis) == expected, (polygon, route, vis, bad[:5])
+        w = uncovered_witness(polygon, route, vis)
+        if expected:
+            stats["cover"] += 1
+            assert w is None
+        else:
+            stats["nocover"] += 1
+            assert (2 * w[0], 2 * w[1]) in set(bad), (w, bad[:5])
+            assert any(a % 2 == 1 and b % 2 == 1 for a, b in bad)  # an open cell is unseen
+        # metamorphic: an increasing map per axis (floats or Fractions, maybe transposed) keeps
+        # the answer; holes stay inside and apart
+        kind = rng.choice(["float", "fraction"])
+        fx, fy = monotone_map(rng, oracle.W, kind), monotone_map(rng, oracle.H, kind)
+        tr = rng.random() < 0.5
+
+        def f(p):
+            return (fy[p[1]], fx[p[0]]) if tr else (fx[p[0]], fy[p[1]])
+
+        mapped = {"vertices": [f(p) for p in polygon["vertices"]],
+                  "holes": [[f(p) for p in h][::-1] for h in polygon["holes"]]}  # fmt: skip
+        assert covers(mapped, [f(p) for p in route], vis) == expected
+    assert stats["cover"] >= 10 and stats["nocover"] >= 20 and stats["outside"] >= 5, stats

@@ -4,7 +4,9 @@ that are not x-monotone (snakes, spirals, combs), and office floor plans (orthow
 ``generate(n_vertices)`` builds benchmark polygons of an exact size (vectorised with numpy, fast
 up to 10^7 vertices); ``generate(slabs=...)`` builds small, varied test polygons. Both return a
 counter-clockwise (n, 2) int64 array without repeated or collinear vertices, and both are
-deterministic for a given seed.
+deterministic for a given seed. ``generate(n_vertices, kind="office", holes=k)`` with k >= 1
+returns a plan with holes instead: a dict of the outer ring and k clockwise holes (pillars,
+islands and courtyards), n_vertices vertices in all.
 
 Every polygon is described by its slabs (docs/theory/paper-method.md, section 1): boundaries
 x_0 < ... < x_m and intervals [lo_t, hi_t] with lo_t < hi_t, consecutive intervals overlapping
@@ -15,11 +17,11 @@ chain left to right, then the upper chain right to left.
 from __future__ import annotations
 
 import operator
-from typing import List, Literal, Sequence, Tuple
+from typing import Dict, List, Literal, Sequence, Tuple, Union
 
 import numpy as np
 
-from ._office import Layout, office_plan
+from ._office import Layout, hole_counts, min_vertices, office_plan, office_plan_with_holes
 
 __all__ = ["generate"]
 
@@ -41,10 +43,14 @@ def _as_count(value: object, name: str) -> int:
         raise TypeError(f"{name} must be an integer, got {type(value).__name__}") from None
 
 
+Plan = Dict[str, Union[np.ndarray, List[np.ndarray]]]  # generate(kind="office", holes=k >= 1)
+
+
 def generate(n_vertices: int | None = None, *, slabs: int | None = None,
              seed: int = 0, kind: Kind = "monotone", layout: Layout = "tree",
-             door_widths: Sequence[int] = (1, 2)) -> np.ndarray:
-    """A seeded random orthogonal polygon as a C-contiguous (n, 2) int64 array (CCW).
+             door_widths: Sequence[int] = (1, 2), holes: int = 0) -> Union[np.ndarray, Plan]:
+    """A seeded random orthogonal polygon as a C-contiguous (n, 2) int64 array (CCW); an office
+    plan with holes as a dict of its rings.
 
     Parameters
     ----------
@@ -52,40 +58,59 @@ def generate(n_vertices: int | None = None, *, slabs: int | None = None,
         The exact vertex count (benchmarks). ``kind="monotone"``: even, >= 6; every interior
         slab boundary changes exactly one chain, so the polygon has n_vertices / 2 - 1 slabs.
         ``"snake"`` and ``"comb"``: a multiple of 4, >= 8. ``"spiral"``: even, >= 8.
+        ``"office"``: >= 8, and the plan has about that many vertices; with ``holes=k >= 1``
+        exactly: the outer ring and the k holes together have n_vertices vertices, which must
+        be even and at least ``4 k + 8 c + e``, c the number of courtyards (below) and
+        e = 0, 2, 6, 4 for the layouts "straight", "L", "U", "tree".
     slabs : int, optional
         ``kind="monotone"`` only, instead of ``n_vertices`` (tests): a small polygon of this many
         slabs (>= 1), where either chain or both may change at a boundary and coordinates come
         from a small range.
     seed : int
         The same seed gives the same polygon.
-    kind : {"monotone", "snake", "spiral", "comb"}
+    kind : {"monotone", "snake", "spiral", "comb", "office"}
         ``"monotone"``: x-monotone. ``"snake"``: n_vertices / 4 horizontal corridors joined
         alternately at the right and the left end; a y-monotone path polygon. ``"spiral"``: a
         corridor of width 2 winding outwards in n_vertices / 2 - 1 arms; a path polygon in both
         frames, from 10 vertices neither x- nor y-monotone. ``"comb"``: a vertical spine with
         n_vertices / 4 - 1 horizontal teeth; y-monotone, and from 3 teeth (16 vertices) not a
         path polygon of its vertical decomposition, so it is solved with x and y swapped.
-        ``"office"``: a floor plan of about n_vertices vertices (>= 8): corridors with rooms
-        off both sides behind doors (orthowatch/_office.py); from one room on, neither
-        monotone nor a path polygon. All kinds are vectorised up to 10^7 vertices.
+        ``"office"``: a floor plan: corridors with rooms off both sides behind doors
+        (orthowatch/_office.py); from one room on, neither monotone nor a path polygon. All
+        kinds are vectorised up to 10^7 vertices.
     layout : {"tree", "straight", "L", "U"}
         ``kind="office"`` only: the corridors. "tree": a main corridor with branches up and
         down; "straight": one corridor; "L" and "U": a corridor with one branch flush at the
         right end, or one at each end.
     door_widths : sequence of int
         ``kind="office"`` only: each door's width is drawn from these (positive integers).
+    holes : int
+        ``kind="office"`` only. 0 (the default): no holes, and the plan is the array described
+        above (the same for a seed as before holes existed). k >= 1: exactly k holes, all in
+        the floor, pairwise disjoint and at least one unit from each other and from the outer
+        ring: c = ceil(k / 50) courtyards (large holes, each inside a cloister, a corridor of
+        width 8 looping around it, west of the main corridor), ceil((k - c) / 3) islands
+        (rectangles and L-, U- and T-shaped blocks of up to 8 x 6 in the cloisters) and the rest
+        pillars (1 x 1 squares in corridors, 1 x 1 or 2 x 2 in rooms). Vectorised: 10^5
+        vertices with 10^3 holes take about 10 ms.
 
     Returns
     -------
-    numpy.ndarray
-        (n, 2) int64, counter-clockwise, without repeated or collinear vertices.
+    numpy.ndarray or dict
+        Without holes: (n, 2) int64, counter-clockwise, without repeated or collinear vertices.
+        With ``holes=k >= 1``: ``{"vertices": outer, "holes": [h_1, ..., h_k]}``, the outer ring
+        as such an array (counter-clockwise) and each hole as a C-contiguous (m_i, 2) int64
+        array, clockwise, also without repeated or collinear vertices: the courtyards first,
+        then the islands, then the pillars.
 
     Raises
     ------
     TypeError
-        Not exactly one of ``n_vertices`` and ``slabs`` (``slabs`` only with "monotone").
+        Not exactly one of ``n_vertices`` and ``slabs`` (``slabs`` only with "monotone");
+        ``holes`` with a kind other than "office"; a count that is not an integer.
     ValueError
-        A count out of range, or an unknown kind.
+        A count out of range (with holes: an odd ``n_vertices`` or one below the minimum, or
+        ``holes < 0``), or an unknown kind or layout.
 
     Examples
     --------
@@ -100,9 +125,23 @@ def generate(n_vertices: int | None = None, *, slabs: int | None = None,
     >>> plan = orthowatch.generate(400, kind="office", seed=2)
     >>> orthowatch.solve(plan).solver
     'heuristic::joined_route'
+
+    With holes, the vertex count is the total over all rings:
+
+    >>> plan = orthowatch.generate(200, kind="office", holes=4, seed=3)
+    >>> outer, holes = plan["vertices"], plan["holes"]
+    >>> len(holes), len(outer) + sum(len(h) for h in holes)
+    (4, 200)
+    >>> [len(h) for h in holes]  # a courtyard, an island, two pillars
+    [24, 8, 4, 4]
+    >>> holes[2].tolist(), holes[3].tolist()  # clockwise: 1 x 1 in a corridor, 2 x 2 in a room
+    ([[44, -31], [44, -30], [45, -30], [45, -31]], [[11, -4], [11, -2], [13, -2], [13, -4]])
     """
+    k = _as_count(holes, "holes")
     if kind == "office":
-        return _office(n_vertices, slabs, seed, layout, door_widths)
+        return _office(n_vertices, slabs, seed, layout, door_widths, k)
+    if k:
+        raise TypeError(f"holes only with kind='office', not kind={kind!r}")
     if kind in _PATH_KINDS:
         if n_vertices is None or slabs is not None:
             raise TypeError(f"generate(kind={kind!r}) needs n_vertices and no slabs")
@@ -133,7 +172,7 @@ def generate(n_vertices: int | None = None, *, slabs: int | None = None,
 
 
 def _office(n_vertices: object, slabs: object, seed: object, layout: object,
-            door_widths: Sequence[int]) -> np.ndarray:
+            door_widths: Sequence[int], holes: int) -> Union[np.ndarray, Plan]:
     if n_vertices is None or slabs is not None:
         raise TypeError("generate(kind='office') needs n_vertices and no slabs")
     n = _as_count(n_vertices, "n_vertices")
@@ -144,8 +183,18 @@ def _office(n_vertices: object, slabs: object, seed: object, layout: object,
     widths = [_as_count(w, "door width") for w in door_widths]
     if not widths or min(widths) < 1:
         raise ValueError(f"door_widths must be positive integers, got {list(door_widths)!r}")
+    if holes < 0:
+        raise ValueError(f"holes must be >= 0, got {holes}")
     rng = np.random.default_rng(_as_count(seed, "seed"))
-    return office_plan(n, rng, layout, widths)
+    if holes == 0:
+        return office_plan(n, rng, layout, widths)
+    least = min_vertices(holes, layout)
+    if n % 2 or n < least:
+        courtyards = hole_counts(holes)[0]
+        raise ValueError(
+            f"n_vertices must be even and >= {least} for kind='office' with holes={holes} "
+            f"({courtyards} courtyard(s), layout={layout!r}), got {n}")
+    return office_plan_with_holes(n, holes, rng, layout, widths)
 
 
 # --------------------------------------------------------------------------------------------

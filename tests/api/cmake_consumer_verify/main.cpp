@@ -1,5 +1,7 @@
 // Solves the U polygon and checks the route exactly with the installed verifier; exits 0 only if
-// the route covers under "rect" and a single point at the bottom of the notch does not.
+// the route covers under "rect" and a single point at the bottom of the notch does not; and the
+// same for the square [0, 3]^2 with the pillar [1, 2]^2, where the corner (0, 0) sees nothing
+// behind the pillar.
 #include <orthowatch/orthowatch.hpp>
 #include <orthowatch/verify.hpp>
 
@@ -13,6 +15,15 @@ int main() {
   const bool covers = orthowatch::verify(ring, route.points, orthowatch::visibility::rect).covers;
   const bool point_covers =
       orthowatch::verify(ring, {{1.5, 1}}, orthowatch::visibility::rect).covers;
-  std::printf("route covers: %d, point covers: %d\n", covers, point_covers);
-  return covers && !point_covers ? 0 : 1;
+  const double square[] = {0, 0, 3, 0, 3, 3, 0, 3}, pillar[] = {1, 1, 2, 1, 2, 2, 1, 2};
+  const orthowatch::polygon_view pillared({square, 4}, {{pillar, 4}});
+  const orthowatch::polygon holed = orthowatch::valid_polygon(pillared);
+  const orthowatch::route round = orthowatch::solve(pillared);
+  const bool round_covers =
+      orthowatch::verify(holed, round.points, orthowatch::visibility::rect).covers;
+  const bool corner_covers =
+      orthowatch::verify(holed, {{0, 0}}, orthowatch::visibility::rect).covers;
+  std::printf("route covers: %d, point covers: %d; with the pillar: %d, corner: %d\n", covers,
+              point_covers, round_covers, corner_covers);
+  return covers && !point_covers && round_covers && !corner_covers ? 0 : 1;
 }

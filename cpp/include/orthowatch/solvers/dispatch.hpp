@@ -44,11 +44,12 @@ struct framed_route {
 };
 
 // Which rows a frame may try. monotone: the rows for x-monotone polygons and path polygons.
-// linear_only: those of them without a step limit. any_simple: the rows for any simple polygon.
-enum class rows_allowed { monotone, linear_only, any_simple };
+// linear_only: those of them without a step limit. any_polygon: the rows for any polygon,
+// holes allowed.
+enum class rows_allowed { monotone, linear_only, any_polygon };
 
 inline bool row_allowed(const solver_case& row, rows_allowed allowed) {
-  if ((row.shape == polygon_class::simple) != (allowed == rows_allowed::any_simple)) return false;
+  if ((row.shape == polygon_class::any) != (allowed == rows_allowed::any_polygon)) return false;
   return allowed != rows_allowed::linear_only || row.default_max_steps == 0;
 }
 
@@ -177,7 +178,7 @@ inline solution searched_solution(const polygon& p, const solve_options& options
   in.set_incumbent(incumbent);
   for (const solver_case& row : solver_table()) {
     if (row.method != algorithm::optimal || !takes_model(row.model, options.model)) continue;
-    if (!row_allowed(row, rows_allowed::any_simple)) continue;
+    if (!row_allowed(row, rows_allowed::any_polygon)) continue;
     const bool automatic = limits == search_limit::automatic && row.auto_max_steps != 0;
     const std::size_t limit =
         options.max_steps.value_or(automatic ? row.auto_max_steps : row.default_max_steps);

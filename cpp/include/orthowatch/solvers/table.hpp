@@ -45,8 +45,8 @@ enum class start_kind { none, end_box, end_wall, anywhere, any, any_point };
 enum class models { rect, axis, both };
 
 // The polygons a row takes, in the frame it is solved in.
-// simple: every simple orthogonal polygon.
-enum class polygon_class { x_monotone, path_polygon, x_monotone_or_path_polygon, simple };
+// any: every orthogonal polygon, with holes or without (docs/definitions.md).
+enum class polygon_class { x_monotone, path_polygon, x_monotone_or_path_polygon, any };
 
 // proven_optimal: the fewest bends, then the least length, over every covering route (docs/
 // theory/). covering: a route that covers P, best effort, with no claim on its bends.
@@ -77,9 +77,9 @@ inline const char* polygon_class_name(polygon_class c) {
     case polygon_class::x_monotone: return "x-monotone";
     case polygon_class::path_polygon: return "path polygon";
     case polygon_class::x_monotone_or_path_polygon: return "x-monotone or path polygon";
-    case polygon_class::simple: break;
+    case polygon_class::any: break;
   }
-  return "simple";
+  return "any, holes allowed";
 }
 
 inline const char* guarantee_name(guarantee g) {

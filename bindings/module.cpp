@@ -89,7 +89,7 @@ void validate(const vertex_array& vertices, bool x_monotone, const hole_arrays& 
   const orthowatch::polygon_view polygon = polygon_of(vertices, holes);
   py::gil_scoped_release no_gil;
   orthowatch::validate(polygon, x_monotone ? orthowatch::polygon_class::x_monotone
-                                           : orthowatch::polygon_class::simple);
+                                           : orthowatch::polygon_class::any);
 }
 
 // The vertical decomposition of a simple orthogonal polygon: cells as an (m, 4) array of

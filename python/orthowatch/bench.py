@@ -35,6 +35,9 @@ a collection of floor plans (the shared office plans, or a folder of GeoJSON / J
 prints per plan its vertices, bends, lower bound, whether it is proven optimal, the times and
 whether ``verify`` accepts the route, then a summary (orthowatch/_plans_bench.py).
 
+``python -m orthowatch.bench --holes`` compares office plans with holes against hole-free ones
+of the same size: solve, bound and verify times (orthowatch/_holes_bench.py).
+
 ``python -m orthowatch.bench --verify`` prints instead, for n = 10^2 ... 10^5, the time of
 ``orthowatch.verify`` (exact, CGAL) on the paper's route under both models (target: <= 2 s at
 10^4 vertices, near-linear growth), with the route's size and time per vertex.
@@ -55,6 +58,7 @@ import numpy as np
 
 from ._api import Visibility
 from ._generate import Kind
+from ._holes_bench import holes_table
 from ._plans_bench import plans_table
 
 DEFAULT_SIZES = [10**3, 10**4, 10**5, 10**6, 10**7]
@@ -400,10 +404,14 @@ def main(argv: List[str] | None = None) -> int:
     parser.add_argument("--count", type=int, default=100, help="polygons per size (--optimal)")
     parser.add_argument("--plans", metavar="FILE_OR_DIR",
                         help="run auto over the floor plans in a file or a folder")
+    parser.add_argument("--holes", action="store_true",
+                        help="office plans with holes against hole-free ones of the same size")
     parser.add_argument("--one", type=int, help=argparse.SUPPRESS)  # child process mode
     args = parser.parse_args(argv)
     if args.plans:
         return plans_table(args.plans, args.visibility)
+    if args.holes:
+        return holes_table()
     if args.optimal:
         optimal_table(args.sizes or OPTIMAL_SIZES, args.count)
         optimal_axis_table(args.sizes or OPTIMAL_SIZES, args.count)

@@ -8,7 +8,7 @@ would not read are an error, never ignored.
 
 from __future__ import annotations
 
-from typing import Any, List, Mapping, Sequence
+from typing import Any, List, Mapping, Sequence, Set
 
 import numpy as np
 
@@ -91,7 +91,7 @@ def ring_array(ring: Any, k: int = 0) -> np.ndarray:
     return np.ascontiguousarray(exact_float64(arr))
 
 
-def _check_keys(obj: Mapping[str, Any], allowed: set, what: str) -> None:
+def _check_keys(obj: Mapping[str, Any], allowed: Set[str], what: str) -> None:
     unknown = sorted(str(key) for key in obj if key not in allowed)
     if unknown:
         raise InvalidArgumentError(

@@ -279,9 +279,9 @@ BAD_FILES = {
               ["spike", "vertex 3"]),
     "nan": ('{"vertices": [[0, 0], [NaN, 0], [1, 1], [0, 1]]}', ["non-finite", "vertex 1"]),
     "infinity": ('{"vertices": [[0, 0], [1e400, 0], [1e400, 1], [0, 1]]}', ["non-finite"]),
-    "hole": (json.dumps({"type": "Polygon", "coordinates": [closed([[0, 0], [9, 0], [9, 9], [0, 9]]),
-                                                            closed([[2, 2], [3, 2], [3, 3], [2, 3]])]}),
-             ["hole"]),
+    "touching_hole": (json.dumps({"type": "Polygon", "coordinates": [
+        closed([[0, 0], [9, 0], [9, 9], [0, 9]]), closed([[2, 2], [9, 2], [9, 3], [2, 3]])]}),
+        ["hole 1 (ring 1) meets the outer ring"]),
     "huge_integer": (json.dumps({"vertices": [[0, 0], [2**53 + 1, 0], [2**53 + 1, 1], [0, 1]]}),
                      ["exactly representable"]),
     "strings": (json.dumps({"vertices": [["a", "b"], [1, 0], [1, 1], [0, 1]]}), []),

@@ -158,9 +158,11 @@ def test_float32_values_are_used_exactly():
     )
 
 
-def test_vertices_key_takes_precedence_over_type():
+def test_vertices_and_geojson_keys_together_are_refused():
+    """Nothing is ignored: a mapping with "vertices" and GeoJSON's keys is ambiguous."""
     mapping = {"type": "Polygon", "coordinates": [_closed(RECT)], "vertices": U}
-    assert paper_solve(mapping).points.tolist() == U_RECT_ROUTE
+    with pytest.raises(InvalidArgumentError, match="unknown key.*'coordinates', 'type'"):
+        orthowatch.solve(mapping)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -296,23 +298,25 @@ def test_long_double_values_are_used_exactly():
             orthowatch.solve(verts)
 
 
-def test_polygon_with_holes_is_rejected():
+def test_polygon_with_holes_is_read_in_every_geometry_form():
+    """Holes used to be refused (and, in our own format, dropped); now they are P's holes, and
+    every form gives the route of the {"vertices", "holes"} mapping (tests/api/
+    test_holes_input.py has the rest)."""
     holed = sg.Polygon([(0, 0), (10, 0), (10, 10), (0, 10)], [[(2, 2), (3, 2), (3, 3), (2, 3)]])
+    expected = orthowatch.solve({"vertices": [(0, 0), (10, 0), (10, 10), (0, 10)],
+                                 "holes": [[(2, 2), (3, 2), (3, 3), (2, 3)]]})
+    assert expected.bends >= 1  # the pillar hides something from every single segment
     for form in (
         holed,
         holed.__geo_interface__,
         {"type": "Feature", "geometry": holed.__geo_interface__},
         _GeoThing(holed.__geo_interface__),
     ):
-        with pytest.raises(InvalidPolygonError) as info:
-            orthowatch.solve(form)
-        assert "hole" in str(info.value)
-        assert isinstance(info.value, ValueError)
+        _same(orthowatch.solve(form), expected)
 
 
 def test_other_geometries_are_rejected():
     for form in (
-        sg.MultiPolygon([sg.Polygon(U)]),
         sg.LineString(U),
         {"type": "Point", "coordinates": [0, 0]},
         {"type": "Feature", "geometry": None},

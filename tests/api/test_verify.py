@@ -840,6 +840,10 @@ def test_polygon_input_forms():
         else:
             with pytest.raises(InvalidRouteError):
                 orthowatch.verify(poly, [(2, 1.5)])
-    with pytest.raises(InvalidPolygonError):
-        orthowatch.verify(sg.Polygon(U_POLY, [[(0.2, 0.2), (0.4, 0.2), (0.4, 0.4), (0.2, 0.4)]]),
+    # A pillar in the left arm hides its corner (0, 0) from the whole route (every rectangle
+    # from a point of the route to the corner holds the pillar's interior).
+    pillared = sg.Polygon(U_POLY, [[(0.2, 0.2), (0.4, 0.2), (0.4, 0.4), (0.2, 0.4)]])
+    assert not orthowatch.verify(pillared, route).covers
+    with pytest.raises(InvalidPolygonError, match="rings_touch|meets"):
+        orthowatch.verify(sg.Polygon(U_POLY, [[(0, 0.2), (0.4, 0.2), (0.4, 0.4), (0, 0.4)]]),
                           route)  # fmt: skip

@@ -847,3 +847,34 @@ def test_polygon_input_forms():
     with pytest.raises(InvalidPolygonError, match="rings_touch|meets"):
         orthowatch.verify(sg.Polygon(U_POLY, [[(0, 0.2), (0.4, 0.2), (0.4, 0.4), (0, 0.4)]]),
                           route)  # fmt: skip
+
+
+def test_verify_forces_its_exact_area_in_linear_depth():
+    """Issue 23: the uncovered area was a lazy CGAL sum as deep as the region's boundary, and
+    forcing it recursed that deep (a segfault at 10^5 vertices). On a thread with a 256 KiB
+    stack, 2 * 10^4 vertices (a boundary of about 2 * 10^4 vertices uncovered) must finish, with
+    the area exact: P's area minus what the corner sees, the same as with the strips cut
+    differently."""
+    import threading
+
+    polygon = orthowatch.generate(20_000, seed=1).astype(np.float64)
+    out = {}
+
+    def run():
+        out["coverage"] = orthowatch.verify(polygon, polygon[:1])
+        out["coarse"] = orthowatch._verify.verify(polygon, polygon[:1].copy(), "rect", 1024)
+
+    old = threading.stack_size(256 * 1024)
+    try:
+        worker = threading.Thread(target=run)
+        worker.start()
+        worker.join()
+    finally:
+        threading.stack_size(old)
+    coverage = out["coverage"]
+    assert not coverage.covers and len(coverage.uncovered) == 1
+    assert coverage.uncovered_area == Fr(out["coarse"][2])
+    ring = np.asarray(coverage.uncovered[0]["coordinates"][0], dtype=np.float64)
+    x, y = ring[:, 0], ring[:, 1]
+    assert coverage.uncovered_area == abs(Fr(float(np.dot(x[:-1], y[1:]) -
+                                                         np.dot(x[1:], y[:-1])))) / 2

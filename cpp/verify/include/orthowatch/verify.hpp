@@ -15,6 +15,8 @@
 #include <CGAL/Polygon_with_holes_2.h>
 
 #include <algorithm>
+#include <map>
+#include <utility>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -107,10 +109,29 @@ inline cgal::polygon to_cgal(const ring& r) {
   return out;
 }
 
+// CGAL's exact number type behind Epeck's lazy one.
+using exact_number = std::decay_t<decltype(CGAL::exact(std::declval<cgal::number>()))>;
+
+// Twice the signed area of a ring, summed in the exact type. (Polygon_2::area() builds a lazy
+// sum as deep as the ring is long, and forcing it later recursed that deep: a stack overflow at
+// 10^5 vertices.)
+inline exact_number twice_area(const cgal::polygon& ring) {
+  exact_number twice = 0;
+  for (auto e = ring.edges_begin(); e != ring.edges_end(); ++e) {
+    const cgal::point &p = e->source(), &q = e->target();
+    twice += CGAL::exact(p.x()) * CGAL::exact(q.y()) - CGAL::exact(q.x()) * CGAL::exact(p.y());
+  }
+  return twice;
+}
+
+inline exact_number exact_area_of(const cgal::polygon_with_holes& p) {
+  exact_number twice = twice_area(p.outer_boundary());
+  for (auto h = p.holes_begin(); h != p.holes_end(); ++h) twice += twice_area(*h);  // clockwise
+  return twice / 2;
+}
+
 inline cgal::number area_of(const cgal::polygon_with_holes& p) {
-  cgal::number a = p.outer_boundary().area();
-  for (auto h = p.holes_begin(); h != p.holes_end(); ++h) a += h->area();  // holes are clockwise
-  return a;
+  return cgal::number(exact_area_of(p));
 }
 
 // Splits a ring at its repeated vertices into simple loops. CGAL's Boolean operations return
@@ -125,16 +146,26 @@ inline cgal::polygon without_straight_vertices(const std::vector<cgal::point>& l
   return out;
 }
 
+struct less_xy {
+  bool operator()(const cgal::point& a, const cgal::point& b) const {
+    return CGAL::compare_xy(a, b) == CGAL::SMALLER;
+  }
+};
+
 inline std::vector<cgal::polygon> simple_loops(const cgal::polygon& ring) {
   std::vector<cgal::polygon> loops;
   std::vector<cgal::point> stack;
+  std::map<cgal::point, std::size_t, less_xy> place;  // where each stacked point is: O(n log n)
   for (const cgal::point& p : ring.vertices()) {
-    auto again = std::find(stack.begin(), stack.end(), p);
-    if (again != stack.end()) {
-      if (stack.end() - again >= 3) loops.push_back(without_straight_vertices({again, stack.end()}));
-      stack.erase(again + 1, stack.end());
+    auto again = place.find(p);
+    if (again != place.end()) {
+      const auto from = stack.begin() + static_cast<std::ptrdiff_t>(again->second);
+      if (stack.end() - from >= 3) loops.push_back(without_straight_vertices({from, stack.end()}));
+      for (auto q = from + 1; q != stack.end(); ++q) place.erase(*q);
+      stack.erase(from + 1, stack.end());
       continue;
     }
+    place.emplace(p, stack.size());
     stack.push_back(p);
   }
   if (stack.size() >= 3) loops.push_back(without_straight_vertices(stack));
@@ -231,9 +262,9 @@ inline coverage verify(const polygon& p, const std::vector<point>& route, visibi
     seen_set.join(parts.begin(), parts.end());
     std::vector<cgal::polygon_with_holes> pieces;
     seen_set.polygons_with_holes(std::back_inserter(pieces));
-    cgal::number seen_area = 0, strip_area = 0;
-    for (const auto& piece : pieces) seen_area += detail::area_of(piece);
-    for (const rectangle& q : cells_by_strip[j]) strip_area += detail::area_of(q);
+    detail::exact_number seen_area = 0, strip_area = 0;
+    for (const auto& piece : pieces) seen_area += detail::exact_area_of(piece);
+    for (const rectangle& q : cells_by_strip[j]) strip_area += CGAL::exact(detail::area_of(q));
     if (seen_area == strip_area) continue;
     std::vector<cgal::polygon> whole;
     for (const rectangle& q : cells_by_strip[j]) whole.push_back(detail::to_cgal(q));
@@ -249,7 +280,9 @@ inline coverage verify(const polygon& p, const std::vector<point>& route, visibi
     std::vector<cgal::polygon_with_holes> pieces;
     uncovered.polygons_with_holes(std::back_inserter(pieces));
     out.uncovered = detail::with_simple_rings(pieces);
-    for (const auto& piece : out.uncovered) out.uncovered_area += detail::area_of(piece);
+    detail::exact_number area = 0;
+    for (const auto& piece : out.uncovered) area += detail::exact_area_of(piece);
+    out.uncovered_area = cgal::number(area);
     std::vector<cgal::number> xs, ys;
     for (std::size_t k = 0; k < p.ring_count(); ++k) {
       const ring& r = p.ring_at(k);

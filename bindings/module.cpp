@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // orthowatch._core — pybind11 bindings over the public C++ API (orthowatch.hpp); they only
-// convert. Vertex arrays (the outer ring, and a list of holes) reach C++ as pointers into the
-// caller's numpy buffers (float64, C-contiguous: no copy at all), and the GIL is released while
-// the core runs.
+// convert. Vertex arrays (the outer ring, and a list of holes) are copied with the GIL held, in
+// one memcpy per ring (polygon_arrays.hpp says why), and the GIL is released while the core
+// runs.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -22,8 +22,8 @@
 #include "polygon_arrays.hpp"
 
 namespace py = pybind11;
-using orthowatch_bindings::interleaved_xy;
-using orthowatch_bindings::polygon_of;
+using orthowatch_bindings::points_of;
+using orthowatch_bindings::polygon_copy;
 using orthowatch_bindings::vertex_array;
 using hole_arrays = std::vector<vertex_array>;
 
@@ -51,7 +51,7 @@ py::tuple solve(const vertex_array& vertices, const std::string& visibility,
                 const std::optional<std::tuple<double, double>>& start,
                 const std::string& orientation, std::optional<std::uint64_t> max_steps,
                 const hole_arrays& holes) {
-  const orthowatch::polygon_view polygon = polygon_of(vertices, holes);
+  const polygon_copy polygon(vertices, holes);
   orthowatch::solve_options options;
   options.frame = orthowatch::parse_orientation(orientation);
   options.model = orthowatch::parse_visibility(visibility);
@@ -63,7 +63,7 @@ py::tuple solve(const vertex_array& vertices, const std::string& visibility,
   {
     py::gil_scoped_release no_gil;
     const auto t0 = std::chrono::steady_clock::now();
-    found = orthowatch::solve_detailed(polygon, options);
+    found = orthowatch::solve_detailed(polygon.view(), options);
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   orthowatch::route& r = found.found;
@@ -78,17 +78,17 @@ py::tuple solve(const vertex_array& vertices, const std::string& visibility,
 std::size_t bends_lower_bound(const vertex_array& vertices,
                               const std::optional<std::tuple<double, double>>& start,
                               const hole_arrays& holes) {
-  const orthowatch::polygon_view polygon = polygon_of(vertices, holes);
+  const polygon_copy polygon(vertices, holes);
   std::optional<orthowatch::point> s;
   if (start) s = orthowatch::point{std::get<0>(*start), std::get<1>(*start)};
   py::gil_scoped_release no_gil;
-  return orthowatch::bends_lower_bound(polygon, s);
+  return orthowatch::bends_lower_bound(polygon.view(), s);
 }
 
 void validate(const vertex_array& vertices, bool x_monotone, const hole_arrays& holes) {
-  const orthowatch::polygon_view polygon = polygon_of(vertices, holes);
+  const polygon_copy polygon(vertices, holes);
   py::gil_scoped_release no_gil;
-  orthowatch::validate(polygon, x_monotone ? orthowatch::polygon_class::x_monotone
+  orthowatch::validate(polygon.view(), x_monotone ? orthowatch::polygon_class::x_monotone
                                            : orthowatch::polygon_class::any);
 }
 
@@ -96,11 +96,11 @@ void validate(const vertex_array& vertices, bool x_monotone, const hole_arrays& 
 // x_left, x_right, y_bottom, y_top; for each cell the indices of its right neighbours; the cells
 // in dual-path order (None if the polygon is not a path polygon); and why not (message, vertex).
 py::tuple decompose(const vertex_array& vertices, const hole_arrays& holes) {
-  const orthowatch::polygon_view polygon = polygon_of(vertices, holes);
+  const polygon_copy polygon(vertices, holes);
   std::optional<orthowatch::decomposition> d;
   {
     py::gil_scoped_release no_gil;
-    d.emplace(orthowatch::decompose(polygon));
+    d.emplace(orthowatch::decompose(polygon.view()));
   }
   const auto& cells = d->vertical.cells();
   py::object why = py::none();
@@ -126,13 +126,11 @@ py::tuple decompose(const vertex_array& vertices, const hole_arrays& holes) {
 // The CGAL-free exact coverage test that algorithm="heuristic" relies on.
 bool covers(const vertex_array& vertices, const vertex_array& route,
             const std::string& visibility, const hole_arrays& holes) {
-  const orthowatch::polygon_view polygon = polygon_of(vertices, holes);
-  const double* route_xy = interleaved_xy(route, "route");
+  const polygon_copy polygon(vertices, holes);
+  const std::vector<orthowatch::point> pts = points_of(route, "route");
   const auto model = orthowatch::parse_visibility(visibility);
-  std::vector<orthowatch::point> pts(static_cast<std::size_t>(route.shape(0)));
-  for (std::size_t i = 0; i < pts.size(); ++i) pts[i] = {route_xy[2 * i], route_xy[2 * i + 1]};
   py::gil_scoped_release no_gil;
-  return orthowatch::covers(polygon, pts.data(), pts.size(), model);
+  return orthowatch::covers(polygon.view(), pts.data(), pts.size(), model);
 }
 
 // The solver table, a dict per row (orthowatch.solver_table()).

@@ -63,16 +63,13 @@ py::array_t<double> ring_array(const orthowatch::cgal::polygon& poly) {
 py::tuple verify(const coordinate_array& polygon, const coordinate_array& route,
                  const std::string& visibility, std::size_t cells_per_strip,
                  const hole_arrays& holes) {
-  const orthowatch::polygon_view view = orthowatch_bindings::polygon_of(polygon, holes);
-  const double* rxy = interleaved_xy(route, "route points");
-  const auto k = static_cast<std::size_t>(route.shape(0));
+  const orthowatch_bindings::polygon_copy copy(polygon, holes);
+  const std::vector<orthowatch::point> pts = orthowatch_bindings::points_of(route, "route points");
   const orthowatch::visibility model = orthowatch::parse_visibility(visibility);
   orthowatch::coverage result;
   {
     py::gil_scoped_release no_gil;
-    const orthowatch::polygon p = orthowatch::valid_polygon(view);
-    std::vector<orthowatch::point> pts(k);
-    for (std::size_t i = 0; i < k; ++i) pts[i] = {rxy[2 * i], rxy[2 * i + 1]};
+    const orthowatch::polygon p = orthowatch::valid_polygon(copy.view());
     result = orthowatch::verify(p, pts, model, cells_per_strip);
   }
   py::list pieces;

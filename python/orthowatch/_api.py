@@ -193,8 +193,11 @@ def solve(
     polygon : array_like or geometry
         An (n, 2) array-like of vertices, a shapely Polygon, anything with
         ``__geo_interface__``, or a GeoJSON-like mapping (Polygon, Feature, ``{"vertices": ...}``).
-        Any simple orthogonal polygon (docs/definitions.md). A C-contiguous float64 array
-        reaches the C++ core without a copy.
+        Any orthogonal polygon, with holes or without (docs/definitions.md): ``{"vertices":
+        outer, "holes": [ring, ...]}``, a GeoJSON Polygon's interior rings or a shapely
+        Polygon's interiors are its holes. A C-contiguous float64 array is not copied in
+        Python; the core copies each ring once (16 bytes a vertex) before it releases the GIL,
+        so that another thread writing to the array cannot change it under the solve.
     visibility : {"rect", "axis"}
         The visibility model (docs/definitions.md).
     algorithm : {"auto", "paper", "heuristic", "optimal"}

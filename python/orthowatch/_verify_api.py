@@ -46,8 +46,10 @@ class Coverage:
         return {"type": "MultiPolygon", "coordinates": [p["coordinates"] for p in self.uncovered]}
 
 
-def _route_coordinates(route: RouteLike) -> Any:
+def _route_coordinates(route: RouteLike, depth: int = 0) -> Any:
     """The route's point list from any of the accepted forms."""
+    if depth > 8:
+        raise InvalidArgumentError("GeoJSON is nested too deeply (more than 8 levels)")
     if isinstance(route, Route):
         return route.points
     if hasattr(route, "__geo_interface__") and not isinstance(route, np.ndarray):
@@ -57,7 +59,7 @@ def _route_coordinates(route: RouteLike) -> Any:
             return route["route"]
         kind = route.get("type")
         if kind == "Feature" and isinstance(route.get("geometry"), Mapping):
-            return _route_coordinates(route["geometry"])
+            return _route_coordinates(route["geometry"], depth + 1)
         if kind == "LineString":
             return route.get("coordinates")
         if kind == "Point":

@@ -161,6 +161,11 @@ def test_deep_geojson_nesting_is_a_typed_error():
         nested = {"type": "Feature", "geometry": nested}
     with pytest.raises(InvalidArgumentError, match="nested too deeply"):
         orthowatch.solve(nested)
+    route = {"type": "LineString", "coordinates": [[1, 0], [2, 0]]}
+    for _ in range(1000):
+        route = {"type": "Feature", "geometry": route}
+    with pytest.raises(InvalidArgumentError, match="nested too deeply"):
+        orthowatch.verify(SQUARE, route)
 
 
 @pytest.mark.parametrize("seed", range(40))

@@ -372,7 +372,9 @@ def _peak_traced(fn):
     return result, peak
 
 
-def test_solve_does_not_copy_a_c_contiguous_float64_array(million):
+def test_solve_makes_no_python_copy_of_a_c_contiguous_float64_array(million):
+    """No Python-side copy (tracemalloc sees Python's allocations only): the array reaches the
+    bindings as it is, and they copy it once in C++ (test_threads.py shows why)."""
     assert orthowatch.as_vertex_array(million) is million
     route, peak = _peak_traced(lambda: orthowatch.solve(million))
     # The only large Python allocation is the returned route itself.

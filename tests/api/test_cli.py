@@ -6,7 +6,6 @@ import json
 import os
 import subprocess
 import sys
-import tempfile
 from pathlib import Path
 
 import pytest
@@ -14,6 +13,7 @@ import pytest
 import orthowatch
 from tests.support.version import PROJECT_VERSION
 
+from tests.support.cli import assert_bad_input, closed, parse_json_output, run, write
 from tests.support.shapes import NEITHER
 
 U = [[0, 0], [3, 0], [3, 3], [2, 3], [2, 1], [1, 1], [1, 3], [0, 3]]
@@ -30,40 +30,6 @@ C_RIGHT = [[0, 0], [3, 0], [3, 1], [1, 1], [1, 2], [3, 2], [3, 3], [0, 3]]
 U_RECT = [[1, 1], [2, 1]]
 U_AXIS = [[0, 1], [3, 1]]
 U_RECT_FROM_ORIGIN = [[0, 0], [0, 1], [2, 1]]
-
-
-def run(*args, stdin: str | None = None, cwd: Path | None = None) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "orthowatch", *map(str, args)],
-        input=stdin,
-        capture_output=True,
-        text=True,
-        cwd=cwd or tempfile.gettempdir(),  # never the repo root
-        timeout=120,
-    )
-
-
-def write(tmp_path: Path, name: str, data) -> Path:
-    path = tmp_path / name
-    path.write_text(data if isinstance(data, str) else json.dumps(data), encoding="utf-8")
-    return path
-
-
-def closed(verts):
-    return [list(p) for p in verts] + [list(verts[0])]
-
-
-def parse_json_output(proc: subprocess.CompletedProcess) -> dict:
-    assert proc.returncode == 0, proc.stderr
-    assert proc.stderr == ""
-    lines = proc.stdout.splitlines()
-    assert len(lines) == 1, proc.stdout  # one JSON object, one line
-    obj = json.loads(lines[0])
-    assert isinstance(obj, dict)
-    assert set(obj) == {"route", "bends", "length", "visibility", "algorithm", "orientation",
-                        "solver", "proven_optimal", "bends_lower_bound"}
-    assert 0 <= obj["bends_lower_bound"] <= obj["bends"]
-    return obj
 
 
 def assert_matches_solve(obj: dict, polygon, **kw) -> None:
@@ -245,20 +211,6 @@ def test_console_script_entry_point_is_the_same_main():
 # ---------------------------------------------------------------------------------------------
 # Bad input: exit status 2, one line on stderr, no traceback, nothing on stdout
 # ---------------------------------------------------------------------------------------------
-
-
-def assert_bad_input(proc: subprocess.CompletedProcess, *words: str) -> str:
-    assert "Traceback" not in proc.stdout + proc.stderr, proc.stderr
-    assert proc.returncode == 2, (proc.returncode, proc.stderr)
-    assert proc.stdout == ""
-    lines = proc.stderr.splitlines()
-    assert len(lines) == 1, proc.stderr
-    assert proc.stderr.endswith("\n")
-    line = lines[0]
-    assert line.startswith("orthowatch: ")
-    for w in words:
-        assert w in line, line
-    return line
 
 
 BAD_FILES = {

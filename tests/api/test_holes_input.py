@@ -17,7 +17,7 @@ import shapely.geometry as sg
 import orthowatch
 from orthowatch import InvalidArgumentError, InvalidPolygonError
 
-from tests.api.test_cli import assert_bad_input, closed, parse_json_output, run, write
+from tests.support.cli import assert_bad_input, closed, parse_json_output, run, write
 from tests.support.holed_shapes import holed_polygon
 
 SQUARE = [(0, 0), (3, 0), (3, 3), (0, 3)]

@@ -878,3 +878,21 @@ def test_verify_forces_its_exact_area_in_linear_depth():
     x, y = ring[:, 0], ring[:, 1]
     assert coverage.uncovered_area == abs(Fr(float(np.dot(x[:-1], y[1:]) -
                                                          np.dot(x[1:], y[:-1])))) / 2
+
+
+def test_a_route_driven_over_and_over_collapses_before_the_geometry():
+    """Issue 23: verify cost about 10 KB and 0.1 ms per route point (a 10^5-point route: 12 s,
+    1 GB). Repeated points, collinear runs and U-turns now merge into the route's distinct
+    stretches first, so 2 * 10^5 points back and forth cost what the two-point route costs, and
+    give its verdict and its uncovered region exactly (the check itself is not timed here:
+    bench --verify times it)."""
+    u = [(0, 0), (3, 0), (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)]
+    for stretch, covers in (([(0, 0.5), (3, 0.5)], True), ([(0, 0.5), (1.5, 0.5)], False)):
+        once = orthowatch.verify(u, stretch)
+        pts = np.array(stretch * 100_000, dtype=np.float64)
+        pts = np.insert(pts, 1, pts[0], axis=0)  # and a repeated point
+        many = orthowatch.verify(u, pts)
+        assert many.covers == once.covers == covers
+        assert many.uncovered_area == once.uncovered_area
+        assert many.uncovered == once.uncovered
+        assert orthowatch._core.covers(np.array(u, np.float64), pts, "rect") == covers

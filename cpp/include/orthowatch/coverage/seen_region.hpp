@@ -143,15 +143,18 @@ class seen_region {
     }
   }
 
-  // One segment or point of the route, in the frame of the decomposition that walks along it.
+  // A stretch of the route on one line, in the frame of the decomposition that walks along it:
+  // from.x <= to.x, from.y == to.y (in the frame). `route_index` is the last route point of
+  // its segment (for errors).
   struct piece {
-    std::size_t route_index;  // index of the piece's last route point, for errors
-    point from, to;           // from.x <= to.x, from.y == to.y (in the frame)
+    std::size_t route_index;
+    point from, to;
     bool in_horizontal_frame;
   };
 
-  void build(visibility model) {
-    std::vector<piece> pieces;
+  // The route's segments of positive length, each in its frame.
+  std::vector<piece> segments() const {
+    std::vector<piece> out;
     for (std::size_t i = 0; i + 1 < route_.size(); ++i) {
       point a = route_[i], b = route_[i + 1];
       if (a == b) continue;
@@ -161,67 +164,147 @@ class seen_region {
         b = detail::transposed(b);
       }
       if (b.x < a.x) std::swap(a, b);
-      pieces.push_back({i + 1, a, b, vertical});
+      out.push_back({i + 1, a, b, vertical});
     }
-    // Locate every piece's start (for the chord walk) and every route point's four quadrants.
+    return out;
+  }
+
+  // The segments merged into maximal stretches per line where they overlap or touch: the seen
+  // set of a set is the union of its points' seen sets, so a stretch sees what its segments
+  // see. Repeated points, collinear runs, U-turns and a route driven over and over collapse
+  // here, so that the geometry below grows with the distinct stretches, not the route's points.
+  static std::vector<piece> stretches(std::vector<piece> pieces) {
+    std::sort(pieces.begin(), pieces.end(), [](const piece& a, const piece& b) {
+      if (a.in_horizontal_frame != b.in_horizontal_frame) return a.in_horizontal_frame;
+      if (a.from.y != b.from.y) return a.from.y < b.from.y;
+      return a.from.x < b.from.x;
+    });
+    std::vector<piece> out;
+    for (const piece& p : pieces) {
+      if (!out.empty() && out.back().in_horizontal_frame == p.in_horizontal_frame &&
+          out.back().from.y == p.from.y && p.from.x <= out.back().to.x) {
+        out.back().to.x = std::max(out.back().to.x, p.to.x);
+        continue;
+      }
+      out.push_back(p);
+    }
+    return out;
+  }
+
+  // The cells of the decomposition along each piece, or the first piece (in `pieces`' order)
+  // that leaves P.
+  struct walked {
+    std::vector<std::vector<std::size_t>> runs;
+    std::optional<std::size_t> leaving;
+  };
+  walked walk(const std::vector<piece>& pieces) const {
     std::vector<vertical_decomposition::query> qv, qh;
     for (const piece& p : pieces) {
       auto& q = p.in_horizontal_frame ? qh : qv;
       q.push_back({p.from.x, p.from.y, true, true});
       q.push_back({p.from.x, p.from.y, true, false});
     }
-    for (const point& p : route_)
-      for (bool right : {true, false})
-        for (bool up : {true, false}) qv.push_back({p.x, p.y, right, up});
     const auto found_v = vertical_.locate(qv), found_h = horizontal_.locate(qh);
     const detail::seen_region_builder in_v(vertical_, false), in_h(horizontal_, true);
-
+    walked out;
     std::size_t iv = 0, ih = 0;
-    for (const piece& p : pieces) {
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      const piece& p = pieces[k];
       const auto& found = p.in_horizontal_frame ? found_h : found_v;
-      std::size_t& k = p.in_horizontal_frame ? ih : iv;
-      std::optional<std::size_t> start = found[k] ? found[k] : found[k + 1];
-      k += 2;
-      const auto& builder = p.in_horizontal_frame ? in_h : in_v;
+      std::size_t& at = p.in_horizontal_frame ? ih : iv;
+      const std::optional<std::size_t> start = found[at] ? found[at] : found[at + 1];
+      at += 2;
       std::optional<std::vector<std::size_t>> run;
-      if (start) run = builder.cells_along(*start, p.to.x, p.from.y);
-      if (!run) throw leaves(p.route_index);
-      builder.add_chords(*run, p.from.x, p.to.x, rectangles_);
+      if (start) run = (p.in_horizontal_frame ? in_h : in_v).cells_along(*start, p.to.x, p.from.y);
+      if (!run) {
+        out.leaving = k;
+        return out;
+      }
+      out.runs.push_back(std::move(*run));
     }
-    const auto needed = needed_quadrants();
-    for (std::size_t i = 0; i < route_.size(); ++i) {
+    return out;
+  }
+
+  // The points whose quadrant staircases the "rect" region needs, with the quadrants needed
+  // (0 NE, 1 SE, 2 NW, 3 SW): the ends of the stretches, or the route's one point. A quadrant
+  // that contains the direction of a stretch leaving the point is redundant: for q in it, if q
+  // is within the stretch's extent the stretch's chord region sees q; beyond, its far end sees
+  // q through a smaller rectangle. A point inside a stretch needs none (the clamping argument).
+  std::vector<std::pair<point, std::array<bool, 4>>> corner_points(
+      const std::vector<piece>& stretches) const {
+    std::vector<std::pair<point, std::array<bool, 4>>> out;
+    if (stretches.empty()) {
+      out.push_back({route_.front(), {true, true, true, true}});
+      return out;
+    }
+    for (const piece& p : stretches) {
+      point a = p.from, b = p.to;
+      if (p.in_horizontal_frame) {
+        a = detail::transposed(a);
+        b = detail::transposed(b);
+      }
+      out.push_back({a, quadrants_away_from(a, b)});
+      out.push_back({b, quadrants_away_from(b, a)});
+    }
+    auto before = [](const auto& u, const auto& v) {
+      return u.first.x != v.first.x ? u.first.x < v.first.x : u.first.y < v.first.y;
+    };
+    std::sort(out.begin(), out.end(), before);
+    std::vector<std::pair<point, std::array<bool, 4>>> merged;
+    for (const auto& e : out) {
+      if (!merged.empty() && merged.back().first == e.first) {
+        for (int q = 0; q < 4; ++q) merged.back().second[q] &= e.second[q];
+        continue;
+      }
+      merged.push_back(e);
+    }
+    return merged;
+  }
+
+  static std::array<bool, 4> quadrants_away_from(point p, point to) {
+    std::array<bool, 4> q{true, true, true, true};
+    if (to.x > p.x) q[0] = q[1] = false;
+    if (to.x < p.x) q[2] = q[3] = false;
+    if (to.y > p.y) q[0] = q[2] = false;
+    if (to.y < p.y) q[1] = q[3] = false;
+    return q;
+  }
+
+  void build(visibility model) {
+    const std::vector<piece> merged = stretches(segments());
+    const walked along = walk(merged);
+    if (along.leaving) throw leaves(first_leaving_segment());
+    const detail::seen_region_builder in_v(vertical_, false), in_h(horizontal_, true);
+    for (std::size_t k = 0; k < merged.size(); ++k) {
+      const piece& p = merged[k];
+      (p.in_horizontal_frame ? in_h : in_v).add_chords(along.runs[k], p.from.x, p.to.x,
+                                                       rectangles_);
+    }
+    const auto corners = corner_points(merged);
+    std::vector<vertical_decomposition::query> qv;
+    for (const auto& [p, needed] : corners)
+      for (bool right : {true, false})
+        for (bool up : {true, false}) qv.push_back({p.x, p.y, right, up});
+    const auto found_v = vertical_.locate(qv);
+    std::size_t iv = 0;
+    for (const auto& [p, needed] : corners) {
       bool inside = false;
       for (int quadrant = 0; quadrant < 4; ++quadrant, ++iv) {
         if (!found_v[iv]) continue;
         inside = true;
-        if (model == visibility::rect && needed[i][quadrant])
-          in_v.add_staircase(route_[i], *found_v[iv], quadrant < 2, quadrant % 2 == 0,
-                             rectangles_);
+        if (model == visibility::rect && needed[quadrant])
+          in_v.add_staircase(p, *found_v[iv], quadrant < 2, quadrant % 2 == 0, rectangles_);
       }
-      if (!inside) throw leaves(i);
+      if (!inside) throw leaves(merged.empty() ? 0 : first_leaving_segment());
     }
   }
 
-  // Quadrants (0 NE, 1 SE, 2 NW, 3 SW) whose staircase at route point i adds anything. A quadrant
-  // that contains the direction of a route segment leaving point i is redundant: for q in it, if
-  // q is within the segment's extent the chord region of the segment sees q; beyond, the segment's
-  // far end sees q through a smaller rectangle.
-  std::vector<std::array<bool, 4>> needed_quadrants() const {
-    std::vector<std::array<bool, 4>> needed(route_.size(), {true, true, true, true});
-    auto drop_towards = [&](std::size_t i, point to) {
-      const point p = route_[i];
-      if (to == p) return;
-      auto& q = needed[i];
-      if (to.x > p.x) q[0] = q[1] = false;
-      if (to.x < p.x) q[2] = q[3] = false;
-      if (to.y > p.y) q[0] = q[2] = false;
-      if (to.y < p.y) q[1] = q[3] = false;
-    };
-    for (std::size_t i = 0; i + 1 < route_.size(); ++i) {
-      drop_towards(i, route_[i + 1]);
-      drop_towards(i + 1, route_[i]);
-    }
-    return needed;
+  // The route point to name when the route leaves P: the last point of its first segment that
+  // leaves (the segments one by one, in route order: only on this error path).
+  std::size_t first_leaving_segment() const {
+    const std::vector<piece> each = segments();
+    const walked along = walk(each);
+    return along.leaving ? each[*along.leaving].route_index : 0;
   }
 
   invalid_route_error leaves(std::size_t i) const {

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+from fractions import Fraction
 import subprocess
 import sys
 from pathlib import Path
@@ -351,3 +352,67 @@ def test_subprocess_runs_the_package_under_test(tmp_path):
     )
     assert proc.returncode == 0
     assert Path(proc.stdout.strip()).resolve() == Path(orthowatch.__file__).resolve()
+
+
+# ---------------------------------------------------------------------------------------------
+# Hostile input and output (issue 23): one line on stderr and status 2, or valid JSON
+# ---------------------------------------------------------------------------------------------
+
+DBL_MAX = 1.7976931348623157e308
+
+
+def test_a_length_beyond_the_largest_double_prints_exactly(tmp_path):
+    """The square of side DBL_MAX under "axis" by the paper's method from (DBL_MAX/4, 0): the
+    length 3/4 DBL_MAX + DBL_MAX overflows a double; JSON gets the exact integer, not
+    Infinity."""
+    path = write(tmp_path, "big.json", {"vertices": [[0, 0], [DBL_MAX, 0], [DBL_MAX, DBL_MAX],
+                                                     [0, DBL_MAX]]})
+    proc = run("solve", path, "--algorithm", "paper", "--visibility", "axis", "--start",
+               repr(DBL_MAX / 4), "0", "--json")
+    obj = json.loads(proc.stdout, parse_constant=lambda c: pytest.fail(f"not JSON: {c}"))
+    route = [tuple(map(Fraction, p)) for p in obj["route"]]
+    assert route[0] == (Fraction(DBL_MAX / 4), 0)
+    exact = sum(abs(b[0] - a[0]) + abs(b[1] - a[1]) for a, b in zip(route, route[1:]))
+    assert exact.denominator == 1 and exact > Fraction(DBL_MAX)
+    assert obj["length"] == int(exact)
+
+
+def test_an_area_beyond_the_largest_double_prints_as_an_exact_fraction(tmp_path):
+    """A U from 0 to 1e200 with notch sides at 1.5 and 2.5, route [[0, 0]]: the uncovered area
+    is not an integer and exceeds the largest double."""
+    big = 1e200
+    polygon = write(tmp_path, "u.json", {"vertices": [[0, 0], [big, 0], [big, big], [2.5, big],
+                                                      [2.5, 1.5], [1.5, 1.5], [1.5, big],
+                                                      [0, big]]})
+    route = write(tmp_path, "r.json", {"route": [[0, 0]]})
+    obj = json.loads(run("verify", polygon, route, "--json").stdout)
+    exact = orthowatch.verify(json.loads(polygon.read_text())["vertices"], [(0, 0)])
+    assert obj["covers"] is False and exact.uncovered_area.denominator != 1
+    numerator, denominator = map(int, obj["uncovered_area"].split("/"))
+    assert (numerator, denominator) == (exact.uncovered_area.numerator,
+                                        exact.uncovered_area.denominator)
+
+
+def test_an_integer_of_too_many_digits_is_one_line(tmp_path):
+    path = write(tmp_path, "digits.json", '{"vertices": [[0, 0], [1%s, 0], [1, 1], [0, 1]]}'
+                 % ("0" * 5000))
+    assert_bad_input(run("solve", path), "digits")
+
+
+def test_input_beyond_the_size_limit_is_refused_before_parsing(tmp_path):
+    path = write(tmp_path, "u.json", {"vertices": U})
+    assert_bad_input(run("solve", path, "--max-input-mb", "0.00001"), "input limit")
+    assert_bad_input(run("solve", "-", "--max-input-mb", "1", stdin="[" * (2 << 20)),
+                     "larger than the input limit of 1 MiB")
+    if Path("/dev/zero").exists():
+        assert_bad_input(run("solve", "/dev/zero", "--max-input-mb", "8"), "input limit")
+
+
+def test_a_write_error_is_one_line(tmp_path):
+    path = write(tmp_path, "u.json", {"vertices": U})
+    with open("/dev/full", "w") as full:
+        proc = subprocess.run([sys.executable, "-m", "orthowatch", "solve", str(path)],
+                              stdout=full, stderr=subprocess.PIPE, text=True, timeout=120)
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr
+    assert proc.stderr.splitlines() == ["orthowatch: error: cannot write the output: No space "
+                                        "left on device"]

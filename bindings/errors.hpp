@@ -5,10 +5,14 @@
 
 #include <pybind11/pybind11.h>
 
+#include <chrono>
 #include <exception>
+#include <functional>
+#include <memory>
 #include <string>
 
 #include <orthowatch/core/errors.hpp>
+#include <orthowatch/core/interrupt.hpp>
 
 namespace orthowatch_bindings {
 
@@ -31,9 +35,29 @@ const double* interleaved_xy(const Array& a, const char* what) {
   return a.data();
 }
 
+// The core's interrupt hook for a call made with the GIL held: on the main thread (the only one
+// Python delivers signals to), at most every 20 ms, take the GIL and run Python's signal
+// handlers; Ctrl-C's KeyboardInterrupt (or any handler's exception) stops the call. Elsewhere
+// no hook: a thread that is not the main one never sees Ctrl-C.
+inline std::function<bool()> python_signals_hook() {
+  py::module_ threading = py::module_::import("threading");
+  if (!threading.attr("current_thread")().is(threading.attr("main_thread")())) return {};
+  using clock = std::chrono::steady_clock;
+  auto last = std::make_shared<clock::time_point>(clock::now());
+  return [last]() {
+    const clock::time_point now = clock::now();
+    if (now - *last < std::chrono::milliseconds(20)) return false;
+    *last = now;
+    py::gil_scoped_acquire gil;
+    return PyErr_CheckSignals() != 0;  // the exception stays set for the translator
+  };
+}
+
 inline void translate_errors(std::exception_ptr p) {
   try {
     if (p) std::rethrow_exception(p);
+  } catch (const orthowatch::interrupted&) {
+    if (!PyErr_Occurred()) PyErr_SetNone(PyExc_KeyboardInterrupt);
   } catch (const orthowatch::invalid_polygon_error& e) {
     py::dict attrs;
     attrs["defect"] = orthowatch::defect_name(e.which());

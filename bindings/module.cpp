@@ -50,9 +50,11 @@ py::tuple solve(const vertex_array& vertices, const std::string& visibility,
                 const std::string& algorithm,
                 const std::optional<std::tuple<double, double>>& start,
                 const std::string& orientation, std::optional<std::uint64_t> max_steps,
-                const hole_arrays& holes) {
+                const hole_arrays& holes, std::optional<double> time_limit) {
   const polygon_copy polygon(vertices, holes);
   orthowatch::solve_options options;
+  options.time_limit = time_limit;
+  options.interrupt = orthowatch_bindings::python_signals_hook();
   options.frame = orthowatch::parse_orientation(orientation);
   options.model = orthowatch::parse_visibility(visibility);
   options.method = orthowatch::parse_algorithm(algorithm);
@@ -81,6 +83,7 @@ std::size_t bends_lower_bound(const vertex_array& vertices,
   const polygon_copy polygon(vertices, holes);
   std::optional<orthowatch::point> s;
   if (start) s = orthowatch::point{std::get<0>(*start), std::get<1>(*start)};
+  const orthowatch::interrupt_scope ctrl_c(orthowatch_bindings::python_signals_hook(), {});
   py::gil_scoped_release no_gil;
   return orthowatch::bends_lower_bound(polygon.view(), s);
 }
@@ -129,6 +132,7 @@ bool covers(const vertex_array& vertices, const vertex_array& route,
   const polygon_copy polygon(vertices, holes);
   const std::vector<orthowatch::point> pts = points_of(route, "route");
   const auto model = orthowatch::parse_visibility(visibility);
+  const orthowatch::interrupt_scope ctrl_c(orthowatch_bindings::python_signals_hook(), {});
   py::gil_scoped_release no_gil;
   return orthowatch::covers(polygon.view(), pts.data(), pts.size(), model);
 }
@@ -167,6 +171,7 @@ PYBIND11_MODULE(_core, m) {
   m.def("solve", &solve, py::arg("vertices"), py::arg("visibility"), py::arg("algorithm"),
         py::arg("start") = py::none(), py::arg("orientation") = "auto",
         py::arg("max_steps") = py::none(), py::arg("holes") = hole_arrays{},
+        py::arg("time_limit") = py::none(),
         "Solve for an (n, 2) float64 vertex array and (m, 2) hole arrays; returns (points, "
         "bends, length, frame, algorithm, seconds in the core, solver, proven optimal).");
   m.def("bends_lower_bound", &bends_lower_bound, py::arg("vertices"),

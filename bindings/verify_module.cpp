@@ -68,6 +68,7 @@ py::tuple verify(const coordinate_array& polygon, const coordinate_array& route,
   const orthowatch::visibility model = orthowatch::parse_visibility(visibility);
   orthowatch::coverage result;
   {
+    const orthowatch::interrupt_scope ctrl_c(orthowatch_bindings::python_signals_hook(), {});
     py::gil_scoped_release no_gil;
     const orthowatch::polygon p = orthowatch::valid_polygon(copy.view());
     result = orthowatch::verify(p, pts, model, cells_per_strip);

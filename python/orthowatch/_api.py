@@ -153,6 +153,21 @@ def _checked_max_steps(max_steps: Optional[int], algorithm: str) -> Optional[int
     return int(max_steps)
 
 
+def _checked_time_limit(time_limit: Optional[float], algorithm: str) -> Optional[float]:
+    if time_limit is None:
+        return None
+    if algorithm not in ("optimal", "auto"):
+        raise InvalidArgumentError(
+            f"time_limit bounds algorithm 'optimal' (or 'auto') only, not {algorithm!r}")
+    if isinstance(time_limit, bool) or not isinstance(time_limit, (int, float, np.integer,
+                                                                  np.floating)):
+        raise InvalidArgumentError(f"time_limit must be a number of seconds, got {time_limit!r}")
+    seconds = float(time_limit)
+    if not seconds > 0 or seconds != seconds:
+        raise InvalidArgumentError(f"time_limit must be positive, got {time_limit!r}")
+    return seconds
+
+
 def solver_table() -> List[Dict[str, Any]]:
     """The solver table: which function solves which case, what it guarantees and costs.
 
@@ -182,6 +197,7 @@ def solve(
     start: Optional[Sequence[float]] = None,
     orientation: Orientation = "auto",
     max_steps: Optional[int] = None,
+    time_limit: Optional[float] = None,
 ) -> Route:
     """A route that covers the polygon under the chosen visibility model.
 
@@ -223,6 +239,11 @@ def solve(
         The step limit of the exact programmes and of the search (the step-limited rows of
         the solver table; ``algorithm="optimal"`` or ``"auto"`` only; under ``"auto"`` it
         replaces the search's 2**17 too). Time and memory grow about in proportion.
+    time_limit : float, optional
+        Seconds after which the exact programmes and the search stop as at their step limit
+        (``algorithm="optimal"``: StepLimitError; ``"auto"``: its best covering route). Ctrl-C
+        (KeyboardInterrupt) stops any call within a few tens of milliseconds, with or without
+        it.
 
     Returns
     -------
@@ -236,7 +257,8 @@ def solve(
     InvalidStartError
         ``start`` is outside P, or not on its boundary where the algorithm needs that.
     StepLimitError
-        ``algorithm="optimal"`` reached its step limit (a kind of InvalidArgumentError): on
+        ``algorithm="optimal"`` reached its step limit or its time limit (a kind of
+        InvalidArgumentError): on
         polygons monotone in neither direction and from interior starts, every polygon but
         small ones.
     InvalidArgumentError
@@ -257,10 +279,11 @@ def solve(
     _check_option("algorithm", algorithm, ALGORITHMS)
     _check_option("orientation", orientation, ORIENTATIONS)
     steps = _checked_max_steps(max_steps, algorithm)
+    seconds = _checked_time_limit(time_limit, algorithm)
     outer, *holes = as_rings(polygon)
     start_point = _start_tuple(start)
     points, bends, length, frame, used, _, solver, proven = _core.solve(
-        outer, visibility, algorithm, start_point, orientation, steps, holes
+        outer, visibility, algorithm, start_point, orientation, steps, holes, seconds
     )
     points.setflags(write=False)
     # A copy, so that the bound computed later is the bound of the polygon solved now.

@@ -17,6 +17,7 @@ def solve(
     orientation: str = "auto",
     max_steps: Optional[int] = None,
     holes: Holes = ...,
+    time_limit: Optional[float] = None,
 ) -> Tuple[npt.NDArray[np.float64], int, float, str, str, float, str, bool]: ...
 def bends_lower_bound(
     vertices: npt.NDArray[np.float64],

@@ -1,8 +1,10 @@
 """The ``orthowatch`` command line.
 
     orthowatch solve FILE [--visibility rect|axis] [--algorithm auto|paper|heuristic|optimal]
-                     [--start X Y] [--orientation auto|x|y] [--max-steps N] [--json]
-    orthowatch verify POLYGON_FILE ROUTE_FILE [--visibility rect|axis] [--json]
+                     [--start X Y] [--orientation auto|x|y] [--max-steps N]
+                     [--time-limit SECONDS] [--max-input-mb MB] [--json]
+    orthowatch verify POLYGON_FILE ROUTE_FILE [--visibility rect|axis] [--max-input-mb MB]
+                      [--json]
     orthowatch solvers [--markdown]
 
 A polygon file is JSON ``{"vertices": [[x, y], ...], "holes": [[[x, y], ...], ...]}`` ("holes"
@@ -19,7 +21,8 @@ JSON integer when it is one, however large, else as the nearest double, and as a
 
 Input files are read up to a size limit, 256 MiB by default (``--max-input-mb``); a larger one
 is refused before it is parsed. Errors, including a failure to write the output (a full disk,
-a closed pipe), print one line on stderr and exit with status 2.
+a closed pipe), print one line on stderr and exit with status 2; Ctrl-C prints one line and
+exits with status 130.
 
 ``solve --json`` prints one line: ``{"route": [[x, y], ...], "bends": int, "length": number,
 "visibility": str, "algorithm": str, "orientation": "x" | "y", "solver": str,
@@ -47,6 +50,7 @@ from ._docs import solver_table_markdown, solver_table_text
 from ._verify_api import Coverage, verify
 
 EXIT_BAD_INPUT = 2
+EXIT_INTERRUPTED = 130  # 128 + SIGINT, as shells report it
 DEFAULT_MAX_INPUT_MB = 256
 _CHUNK = 1 << 20
 
@@ -77,6 +81,9 @@ def _build_parser() -> argparse.ArgumentParser:
     solve_cmd.add_argument("--max-steps", type=int, metavar="N",
                            help="step limit of algorithm 'optimal''s exact programmes "
                            "and search (also under auto)")
+    solve_cmd.add_argument("--time-limit", type=float, metavar="SECONDS",
+                           help="time limit of algorithm 'optimal''s exact programmes and "
+                           "search (also under auto, which then returns its best route)")
     solve_cmd.add_argument("--json", action="store_true", help="print one JSON object")
     _add_input_limit(solve_cmd)
     verify_cmd = commands.add_parser("verify", help="check exactly whether a route covers")
@@ -180,7 +187,7 @@ def _run_solve(args: argparse.Namespace) -> None:
     data = _read_object(args.file, "'vertices'", args.max_input_mb)
     route = solve(
         data, visibility=args.visibility, algorithm=args.algorithm, start=args.start,
-        orientation=args.orientation, max_steps=args.max_steps,
+        orientation=args.orientation, max_steps=args.max_steps, time_limit=args.time_limit,
     )
     print(json.dumps(_route_json(route)) if args.json else _route_summary(route))
 
@@ -246,6 +253,9 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         message = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         print(f"orthowatch: error: {message}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print("orthowatch: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
     except OSError as exc:  # writing the output: a full disk, a closed pipe
         _silence_stdout()
         print(f"orthowatch: error: cannot write the output: {exc.strerror or exc}",

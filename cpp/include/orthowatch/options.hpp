@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -66,6 +67,12 @@ struct solve_options {
   // The step limit of the exact programmes (the solver table's step-limited rows), after which
   // they stop with invalid_argument_error; empty for each row's default.
   std::optional<std::size_t> max_steps;
+  // Seconds after which the exact programmes stop as at their step limit (step_limit_error;
+  // auto returns its best covering route then); empty for none (core/interrupt.hpp).
+  std::optional<double> time_limit;
+  // Asked every few hundred microseconds during the call; true stops it with `interrupted`
+  // (the Python bindings ask for Ctrl-C). Empty for none.
+  std::function<bool()> interrupt;
 };
 
 }  // namespace orthowatch

@@ -24,6 +24,7 @@
 
 #include "bounds/chord_packing.hpp"
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "core/polygon.hpp"
 #include "core/polygon_with_holes.hpp"
 #include "core/route.hpp"
@@ -40,12 +41,14 @@
 namespace orthowatch {
 
 // A route covering P, with the frame, the algorithm and the solver-table row that found it.
+// options.time_limit and options.interrupt hold for the whole call.
 inline solution solve_detailed(const polygon_view& p, const solve_options& options = {}) {
+  const interrupt_scope scope(options.interrupt, options.time_limit);
   return dispatch(p, options);
 }
 
 inline solution solve_detailed(const double* xy, std::size_t n, const solve_options& options = {}) {
-  return dispatch(xy, n, options);
+  return solve_detailed(polygon_view(xy, n), options);
 }
 
 inline route solve(const polygon_view& p, const solve_options& options = {}) {

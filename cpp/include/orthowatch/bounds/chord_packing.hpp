@@ -34,6 +34,7 @@
 #include <optional>
 #include <vector>
 
+#include "../core/interrupt.hpp"
 #include "../core/polygon.hpp"
 #include "../core/polygon_with_holes.hpp"
 #include "../decompose/vertical.hpp"
@@ -168,6 +169,7 @@ class chord_packing {
     for (const witness& w : candidates) {
       work += w.estimate;
       if (work > max_work) break;
+      poll_interrupt(w.estimate + 1);
       std::vector<std::size_t> seeing;
       auto add = [&](std::size_t id) { seeing.push_back(id); };
       // Horizontal chords crossing V(w), which spans w's D_v cell (D_h's frame is transposed),
@@ -210,8 +212,11 @@ class chord_packing {
     adjacent.assign(chords(), {});
     std::size_t edges = 0;
     for (std::size_t h = horizontal_chords_.first_id(); h < chords(); ++h) {
-      edges += vertical_chords_.levels_in(horizontal_chords_.low(h), horizontal_chords_.high(h));
+      const std::size_t levels =
+          vertical_chords_.levels_in(horizontal_chords_.low(h), horizontal_chords_.high(h));
+      edges += levels;
       if (edges > max_edges) return false;
+      poll_interrupt(levels + 1);
       vertical_chords_.crossing(horizontal_chords_.low(h), horizontal_chords_.high(h),
                                 horizontal_chords_.level(h), false, [&](std::size_t v) {
                                   adjacent[h].push_back(v);

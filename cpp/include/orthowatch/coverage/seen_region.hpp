@@ -32,6 +32,7 @@
 
 #include "../decompose/vertical.hpp"
 #include "../core/errors.hpp"
+#include "../core/interrupt.hpp"
 #include "../core/polygon.hpp"
 #include "../core/polygon_with_holes.hpp"
 #include "../core/route.hpp"
@@ -279,6 +280,7 @@ class seen_region {
       const piece& p = merged[k];
       (p.in_horizontal_frame ? in_h : in_v).add_chords(along.runs[k], p.from.x, p.to.x,
                                                        rectangles_);
+      detail::poll_interrupt(along.runs[k].size());
     }
     const auto corners = corner_points(merged);
     std::vector<vertical_decomposition::query> qv;
@@ -296,6 +298,7 @@ class seen_region {
           in_v.add_staircase(p, *found_v[iv], quadrant < 2, quadrant % 2 == 0, rectangles_);
       }
       if (!inside) throw leaves(merged.empty() ? 0 : first_leaving_segment());
+      detail::poll_interrupt(4);
     }
   }
 

@@ -20,6 +20,7 @@
 #include <optional>
 #include <vector>
 
+#include "../core/interrupt.hpp"
 #include "../core/polygon.hpp"
 #include "../core/polygon_with_holes.hpp"
 
@@ -124,6 +125,7 @@ inline void vertical_decomposition::build(const std::vector<const ring*>& rings)
     std::size_t j = i;
     for (; j < edges.size() && edges[j].x == edges[i].x; ++j) column.push_back(edges[j]);
     process_column(edges[i].x, column);
+    detail::poll_interrupt(column.size());
     i = j;
   }
 }

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "../core/errors.hpp"
+#include "../core/interrupt.hpp"
 #include "../core/polygon.hpp"
 #include "../core/route.hpp"
 #include "../core/visibility.hpp"
@@ -89,6 +90,7 @@ class route_joiner {
 
   // Solves a path of cells, cutting it in two while it cannot be solved whole.
   void solve(std::vector<std::size_t> path) {
+    poll_interrupt(path.size());
     if (path.size() == 1) {
       pieces_.push_back({path, across(decomposition_.cells()[path[0]])});
       return;

@@ -26,6 +26,7 @@
 
 #include "../coverage/covers.hpp"
 #include "../core/errors.hpp"
+#include "../core/interrupt.hpp"
 #include "../core/polygon.hpp"
 #include "../core/route.hpp"
 
@@ -127,6 +128,7 @@ class route_simplifier {
   bool covering(const route& candidate) const {
     if (max_work_ != 0 && work_ > max_work_) return false;
     work_ += polygon_.vertex_count() + candidate.points.size();
+    poll_interrupt(interrupt_poll_work);  // a coverage test is long enough to ask every time
     try {
       return covers(polygon_, candidate.points, model_);
     } catch (const invalid_route_error&) {

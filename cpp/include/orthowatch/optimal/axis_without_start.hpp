@@ -240,6 +240,7 @@ class staircase_pair_search {
   void spend(std::size_t work) {
     if (work > budget_) throw_step_limit(axis_without_start_limit, limit_);
     budget_ -= work;
+    poll_deadline(work);  // the caller's interrupt hook and time limit
   }
   unsigned met_at(std::size_t c, std::size_t v, unsigned m) const {
     for (std::size_t i = 0; i < watch_.size(); ++i)
@@ -448,6 +449,7 @@ inline route axis_without_start(const slabs& s,
       if (best && detail::span_at_least(s, a, b, best_length)) break;
       if (budget == 0) detail::throw_step_limit(detail::axis_without_start_limit, max_steps);
       --budget;  // every pair of ends looked at is a step
+      detail::poll_deadline();
       if (best && detail::watch_bound_at_least(s, a, b, best_length)) continue;
       std::optional<route> found =
           detail::best_staircase_for_ends(s, g, reach, a, b, fewest, length_bound, budget,

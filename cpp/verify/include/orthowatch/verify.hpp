@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include <orthowatch/core/interrupt.hpp>
 #include <orthowatch/core/polygon.hpp>
 #include <orthowatch/core/polygon_with_holes.hpp>
 #include <orthowatch/core/simplicity.hpp>
@@ -256,6 +257,7 @@ inline coverage verify(const polygon& p, const std::vector<point>& route, visibi
   coverage out;
   std::vector<cgal::polygon_with_holes> uncovered_parts;  // per strip, joined at the end
   for (std::size_t j = 0; j + 1 < sides.size(); ++j) {
+    detail::poll_interrupt(detail::interrupt_poll_work);  // a strip's joins take a while
     std::vector<cgal::polygon> parts;
     for (const rectangle& q : seen_by_strip[j]) parts.push_back(detail::to_cgal(q));
     cgal::polygon_set seen_set;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "../../core/errors.hpp"
+#include "../../core/interrupt.hpp"
 
 namespace orthowatch {
 namespace detail {
@@ -52,6 +53,7 @@ struct step_budget {
   void spend(std::size_t steps) {
     if (steps > left) throw_step_limit(*programme, limit);
     left -= steps;
+    poll_deadline(steps);  // the caller's interrupt hook and time limit
   }
 };
 

@@ -41,7 +41,7 @@ import json
 import os
 import sys
 from fractions import Fraction
-from typing import Any, Dict, NoReturn, Optional, Sequence
+from typing import Any, Dict, List, NoReturn, Optional, Sequence
 
 from . import __version__
 from ._api import ALGORITHMS, ORIENTATIONS, VISIBILITY_MODELS, Route, solve
@@ -106,7 +106,8 @@ def _add_input_limit(command: argparse.ArgumentParser) -> None:
 
 def _read_bytes(path: str, limit: int) -> bytes:
     """The file's bytes, read in chunks and refused as soon as they pass `limit`."""
-    chunks, size = [], 0
+    chunks: List[bytes] = []
+    size = 0
     with (os.fdopen(os.dup(sys.stdin.fileno()), "rb") if path == "-" else open(path, "rb")) as f:
         while True:
             chunk = f.read(_CHUNK)

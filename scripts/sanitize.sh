@@ -20,7 +20,7 @@ ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" ctest --test-dir build/asan --out
 
 echo "== the extension under ASan and UBSan, and a slice of pytest through it"
 rm -rf build/asan-python
-python -m pip install -q --no-deps --no-build-isolation --target build/asan-python \
+python -m pip install -q --no-deps --target build/asan-python \
   -Ccmake.build-type=Debug -Ccmake.define.CMAKE_CXX_FLAGS="$FLAGS" \
   -Cbuild-dir=build/asan-wheel .
 # Python itself is not instrumented: the runtime is preloaded, and leaks (Python's own, at exit)

@@ -72,7 +72,13 @@ if(NOT SKBUILD)
             DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/orthowatch)
     install(EXPORT orthowatchVerifyTargets NAMESPACE orthowatch::
             DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orthowatch)
+    install(FILES LICENSES/GPL-3.0-or-later.txt DESTINATION ${CMAKE_INSTALL_DOCDIR}/LICENSES)
   endif()
+  # The licence texts, in GNUInstallDirs' documentation folder (CMAKE_INSTALL_DOCDIR, by default
+  # share/doc/orthowatch): LICENSE says which part is under which; the GPL text comes only
+  # with verify.hpp above.
+  install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+  install(FILES LICENSES/MIT.txt DESTINATION ${CMAKE_INSTALL_DOCDIR}/LICENSES)
   configure_package_config_file(cmake/orthowatchConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/orthowatchConfig.cmake
     INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/orthowatch)

@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: MIT
 // Maps orthowatch's C++ error types to the Python classes of orthowatch._errors (shared by the
 // compiled modules). The translator runs with the GIL held.
 #pragma once
@@ -77,6 +77,16 @@ inline void translate_errors(std::exception_ptr p) {
                          ? py::object(py::none())
                          : py::object(py::int_(e.index()));
     raise_python("InvalidRouteError", e.what(), attrs);
+  } catch (const orthowatch::clearance_error& e) {
+    py::dict attrs;
+    using reason = orthowatch::clearance_error::reason;
+    attrs["reason"] = e.why() == reason::does_not_fit ? "does_not_fit"
+                      : e.why() == reason::unseeable  ? "unseeable"
+                                                      : "part_unseen";
+    attrs["pieces"] = py::int_(e.pieces());
+    attrs["witness"] = e.has_witness() ? py::object(py::make_tuple(e.witness_x(), e.witness_y()))
+                                       : py::object(py::none());
+    raise_python("ClearanceError", e.what(), attrs);
   } catch (const orthowatch::step_limit_error& e) {
     raise_python("StepLimitError", e.what());
   } catch (const orthowatch::invalid_argument_error& e) {

@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: MIT
 // orthowatch._core — pybind11 bindings over the public C++ API (orthowatch.hpp); they only
 // convert. Vertex arrays (the outer ring, and a list of holes) are copied with the GIL held, in
 // one memcpy per ring (polygon_arrays.hpp says why), and the GIL is released while the core
@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -19,6 +20,7 @@
 #include <orthowatch/orthowatch.hpp>
 
 #include "errors.hpp"
+#include "occupancy_grid.hpp"
 #include "polygon_arrays.hpp"
 
 namespace py = pybind11;
@@ -75,6 +77,80 @@ py::tuple solve(const vertex_array& vertices, const std::string& visibility,
                         orthowatch::orientation_name(found.frame),
                         orthowatch::algorithm_name(found.method), seconds,
                         found.solver->function, found.proven_optimal());
+}
+
+// A (n, 2) float64 array of a ring's interleaved x, y doubles.
+py::array_t<double> ring_array(const std::vector<double>& xy) {
+  py::array_t<double> out({static_cast<py::ssize_t>(xy.size() / 2), py::ssize_t{2}});
+  std::copy(xy.begin(), xy.end(), out.mutable_data());
+  return out;
+}
+
+// [outer, hole, ...] of a piece, as arrays.
+py::list piece_rings(const orthowatch::region_piece& piece) {
+  py::list rings;
+  rings.append(ring_array(piece.outer));
+  for (const std::vector<double>& h : piece.holes) rings.append(ring_array(h));
+  return rings;
+}
+
+// The pieces of the erosion by [-r, r]^2, largest first: a list of [outer, hole, ...].
+py::list eroded(const vertex_array& vertices, const hole_arrays& holes, double r) {
+  const polygon_copy polygon(vertices, holes);
+  std::vector<orthowatch::region_piece> pieces;
+  {
+    const orthowatch::interrupt_scope ctrl_c(orthowatch_bindings::python_signals_hook(), {});
+    py::gil_scoped_release no_gil;
+    pieces = orthowatch::eroded(polygon.view(), r);
+  }
+  py::list out;
+  for (const orthowatch::region_piece& piece : pieces) out.append(piece_rings(piece));
+  return out;
+}
+
+// solve's tuple, then the robot's piece [outer, hole, ...], the number of pieces, the detours
+// and the unseen rectangles as an (m, 4) array of x_min, x_max, y_min, y_max.
+py::tuple solve_with_clearance(const vertex_array& vertices, const hole_arrays& holes, double r,
+                               bool report_unseen, const std::string& visibility,
+                               const std::string& algorithm,
+                               const std::optional<std::tuple<double, double>>& start,
+                               const std::string& orientation,
+                               std::optional<std::uint64_t> max_steps,
+                               std::optional<double> time_limit) {
+  const polygon_copy polygon(vertices, holes);
+  orthowatch::solve_options options;
+  options.time_limit = time_limit;
+  options.interrupt = orthowatch_bindings::python_signals_hook();
+  options.frame = orthowatch::parse_orientation(orientation);
+  options.model = orthowatch::parse_visibility(visibility);
+  options.method = orthowatch::parse_algorithm(algorithm);
+  if (start) options.start = orthowatch::point{std::get<0>(*start), std::get<1>(*start)};
+  if (max_steps) options.max_steps = static_cast<std::size_t>(*max_steps);
+  orthowatch::clearance_solution found;
+  double seconds;
+  {
+    py::gil_scoped_release no_gil;
+    const auto t0 = std::chrono::steady_clock::now();
+    found = orthowatch::solve_with_clearance(polygon.view(), r, report_unseen, options);
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  orthowatch::route& route = found.planned.found;
+  const std::size_t bends = route.bends();
+  const double length = route.length();
+  py::array_t<double> unseen({static_cast<py::ssize_t>(found.unseen.size()), py::ssize_t{4}});
+  auto u = unseen.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < found.unseen.size(); ++i) {
+    const orthowatch::rectangle& b = found.unseen[i];
+    u(i, 0) = b.x_min;
+    u(i, 1) = b.x_max;
+    u(i, 2) = b.y_min;
+    u(i, 3) = b.y_max;
+  }
+  return py::make_tuple(points_array(std::move(route)), bends, length,
+                        orthowatch::orientation_name(found.planned.frame),
+                        orthowatch::algorithm_name(found.planned.method), seconds,
+                        found.planned.solver->function, piece_rings(found.reachable),
+                        found.pieces, found.detours, unseen);
 }
 
 std::size_t bends_lower_bound(const vertex_array& vertices,
@@ -174,6 +250,15 @@ PYBIND11_MODULE(_core, m) {
         py::arg("time_limit") = py::none(),
         "Solve for an (n, 2) float64 vertex array and (m, 2) hole arrays; returns (points, "
         "bends, length, frame, algorithm, seconds in the core, solver, proven optimal).");
+  m.def("solve_with_clearance", &solve_with_clearance, py::arg("vertices"), py::arg("holes"),
+        py::arg("clearance"), py::arg("report_unseen"), py::arg("visibility"),
+        py::arg("algorithm"), py::arg("start") = py::none(), py::arg("orientation") = "auto",
+        py::arg("max_steps") = py::none(), py::arg("time_limit") = py::none(),
+        "solve's tuple for a robot of half-width clearance, then its piece of the erosion, the "
+        "number of pieces, the detours and the unseen rectangles (m, 4).");
+  m.def("eroded", &eroded, py::arg("vertices"), py::arg("holes"), py::arg("clearance"),
+        "The pieces of the erosion by [-clearance, clearance]^2, largest first, each "
+        "[outer, hole, ...].");
   m.def("bends_lower_bound", &bends_lower_bound, py::arg("vertices"),
         py::arg("start") = py::none(), py::arg("holes") = hole_arrays{},
         "A lower bound on the bends of every covering route (from start), in both models.");
@@ -189,4 +274,5 @@ PYBIND11_MODULE(_core, m) {
         "Cells (m, 4) = x_left, x_right, y_bottom, y_top, right neighbours, dual-path order or "
         "None, and (message, vertex) when not a path polygon.");
   m.def("solver_table", &solver_table, "The solver table, a dict per row, in dispatch order.");
+  bind_occupancy_grid(m);
 }

@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: MIT
 // The polygon arrays the bindings take: the outer ring and the holes, each an (n, 2) float64
 // C-contiguous numpy array, copied (one memcpy per ring, 16 bytes a vertex, with the GIL held)
 // and viewed as an orthowatch::polygon_view. The copy is what makes the call safe: the core runs

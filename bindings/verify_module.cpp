@@ -1,4 +1,4 @@
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: MIT
 // orthowatch._verify — the exact coverage verifier (CGAL). Built without CGAL (CMake option
 // ORTHOWATCH_WITH_CGAL=OFF) every function raises OrthowatchError saying so.
 #include <pybind11/numpy.h>
@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,10 @@ using orthowatch_bindings::interleaved_xy;
 }
 py::tuple verify(const coordinate_array&, const coordinate_array&, const std::string&,
                  std::size_t, const hole_arrays&) {
+  unavailable();
+}
+py::object clearance_violation(const coordinate_array&, const coordinate_array&, double,
+                               const hole_arrays&) {
   unavailable();
 }
 bool cgal_is_simple(const coordinate_array&) { unavailable(); }
@@ -88,6 +93,22 @@ py::tuple verify(const coordinate_array& polygon, const coordinate_array& route,
                         witness);
 }
 
+// The first route point whose footprint (the square of half-width r swept to the next point)
+// leaves P, or None. The route must be a route in P (verify checks that first).
+py::object clearance_violation(const coordinate_array& polygon, const coordinate_array& route,
+                               double r, const hole_arrays& holes) {
+  const orthowatch_bindings::polygon_copy copy(polygon, holes);
+  const std::vector<orthowatch::point> pts = orthowatch_bindings::points_of(route, "route points");
+  std::optional<std::size_t> found;
+  {
+    const orthowatch::interrupt_scope ctrl_c(orthowatch_bindings::python_signals_hook(), {});
+    py::gil_scoped_release no_gil;
+    const orthowatch::polygon p = orthowatch::valid_polygon(copy.view());
+    found = orthowatch::first_clearance_violation(p, pts, r);
+  }
+  return found ? py::object(py::int_(*found)) : py::object(py::none());
+}
+
 std::vector<orthowatch::cgal::point> cgal_points(const coordinate_array& a) {
   const double* xy = interleaved_xy(a, "vertices");
   std::vector<orthowatch::cgal::point> pts;
@@ -118,6 +139,10 @@ PYBIND11_MODULE(_verify, m) {
         "Exact coverage check: (covers, uncovered rings, area 'p/q', witness or None). "
         "cells_per_strip sizes the strips the work is split into (the answer does not depend "
         "on it).");
+  m.def("clearance_violation", &clearance_violation, py::arg("polygon"), py::arg("route"),
+        py::arg("clearance"), py::arg("holes") = hole_arrays{},
+        "The first route point whose square footprint of half-width clearance, swept to the "
+        "next point, leaves P; None when it never does.");
   m.def("cgal_is_simple", &cgal_is_simple, py::arg("vertices"),
         "CGAL::is_simple_2 on the vertices as given.");
   m.def("cgal_orientation", &cgal_orientation, py::arg("vertices"),

@@ -2,7 +2,7 @@ find_package(doctest REQUIRED)
 
 # One test executable per feature, in the style of Clipper2's tests.
 foreach(feature polygon slabs route paper decomposition path orientation covers heuristic optimal
-        solver_table holes interrupt)
+        solver_table holes interrupt region clearance)
   add_executable(test_${feature} test_main.cpp test_${feature}.cpp)
   target_link_libraries(test_${feature} PRIVATE orthowatch::orthowatch doctest::doctest)
   target_compile_options(test_${feature} PRIVATE

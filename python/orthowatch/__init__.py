@@ -19,15 +19,18 @@ from ._api import (
     Route,
     as_vertex_array,
     bends_lower_bound,
+    eroded,
     solve,
     solver_table,
 )
 from ._core import version as _core_version
 from ._errors import (
+    ClearanceError,
     InvalidArgumentError,
     InvalidPolygonError,
     InvalidRouteError,
     InvalidStartError,
+    MissingDependencyError,
     NotMonotoneError,
     NotPathPolygonError,
     OrthowatchError,
@@ -35,8 +38,23 @@ from ._errors import (
 )
 from ._decompose import Decomposition, decompose
 from ._generate import generate
+from ._grid import GridPolygon, from_occupancy_grid
+from ._map_files import read_map
 from ._rings import as_rings
 from ._verify_api import Coverage, as_route_array, verify
+from ._covers import covers
+from ._formats import (
+    polygon_from_wkt,
+    polygon_to_wkt,
+    route_from_wkt,
+    route_to_wkt,
+    to_csv,
+    to_geojson,
+    to_pose_list,
+    to_ros_path,
+)
+from ._plot import plot
+from ._svg import to_svg
 
 # The version's one source is project(orthowatch VERSION ...) in CMakeLists.txt: the compiled
 # core carries it (orthowatch/version.hpp), and the wheel's metadata reads the same line.
@@ -44,14 +62,17 @@ __version__: str = _core_version
 
 __all__ = [
     "ALGORITHMS",
-    "Coverage",
-    "Decomposition",
     "ORIENTATIONS",
     "VISIBILITY_MODELS",
+    "ClearanceError",
+    "Coverage",
+    "Decomposition",
+    "GridPolygon",
     "InvalidArgumentError",
     "InvalidPolygonError",
     "InvalidRouteError",
     "InvalidStartError",
+    "MissingDependencyError",
     "NotMonotoneError",
     "NotPathPolygonError",
     "OrthowatchError",
@@ -61,10 +82,24 @@ __all__ = [
     "as_route_array",
     "as_vertex_array",
     "bends_lower_bound",
+    "covers",
     "decompose",
+    "eroded",
+    "from_occupancy_grid",
     "generate",
+    "plot",
+    "polygon_from_wkt",
+    "polygon_to_wkt",
+    "read_map",
     "reference",
+    "route_from_wkt",
+    "route_to_wkt",
     "solve",
     "solver_table",
+    "to_csv",
+    "to_geojson",
+    "to_pose_list",
+    "to_ros_path",
+    "to_svg",
     "verify",
 ]

@@ -18,6 +18,8 @@ ORIENTATIONS = ("auto", "x", "y")
 Visibility = Literal["rect", "axis"]
 Algorithm = Literal["auto", "paper", "heuristic", "optimal"]
 Orientation = Literal["auto", "x", "y"]
+Unseen = Literal["raise", "report"]
+UNSEEN_POLICIES = ("raise", "report")
 
 PolygonLike = Union[np.ndarray, Sequence[Sequence[float]], Mapping[str, Any], Any]
 
@@ -52,6 +54,23 @@ class Route:
         when it is proven optimal, else a proven bound (:func:`bends_lower_bound`, computed on
         first access). When it equals ``bends``, the bends are the fewest possible (the length
         may not be least).
+    clearance : float or None
+        The half-width r of the robot's square footprint it was planned for (``solve(...,
+        clearance=r)``), None without one. The route is then the robot's centre: every point of
+        it keeps the square [-r, r]^2 around it inside P.
+    reachable : dict or None
+        With a clearance, where the centre may go: the robot's piece of the erosion of P by the
+        square, as ``{"vertices": ..., "holes": [...]}`` (:func:`eroded`); None without one.
+    unseen : tuple of dict
+        The part of P the route leaves unseen, as GeoJSON-like Polygon dicts (rectangles with
+        disjoint interiors): empty unless ``solve(..., unseen="report")`` let a clearance route
+        come back that does not cover P.
+
+    Methods
+    -------
+    to_pose_list()
+        The route as poses shaped like ROS's geometry_msgs/Pose, the yaw the heading of the
+        next segment (:func:`to_pose_list`).
     """
 
     points: np.ndarray
@@ -62,6 +81,9 @@ class Route:
     orientation: str = "x"
     solver: str = ""
     proven_optimal: bool = False
+    clearance: Optional[float] = None
+    reachable: Optional[Dict[str, Any]] = field(default=None, repr=False)
+    unseen: Tuple[Dict[str, Any], ...] = field(default=(), repr=False)
     _polygon: Optional[List[np.ndarray]] = field(default=None, repr=False, compare=False)
     _start: Optional[Tuple[float, float]] = field(default=None, repr=False, compare=False)
     _lower: List[int] = field(default_factory=list, repr=False, compare=False)
@@ -77,6 +99,21 @@ class Route:
             self._lower.append(int(_core.bends_lower_bound(outer, self._start, holes)))
         return self._lower[0]
 
+    def to_pose_list(self) -> List[Dict[str, Dict[str, float]]]:
+        """The route as poses shaped like ROS's geometry_msgs/Pose: :func:`to_pose_list`.
+
+        Examples
+        --------
+        >>> import orthowatch
+        >>> u = [(0, 0), (3, 0), (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)]
+        >>> poses = orthowatch.solve(u, start=(0, 0)).to_pose_list()
+        >>> [p["position"]["x"] for p in poses], poses[0]["orientation"]["w"]
+        ([0.0, 2.0], 1.0)
+        """
+        from ._formats import to_pose_list  # here: _formats imports this module
+
+        return to_pose_list(self)
+
     @property
     def __geo_interface__(self) -> Dict[str, Any]:
         coords = [tuple(map(float, p)) for p in self.points]
@@ -90,7 +127,9 @@ class Route:
             f"visibility={self.visibility!r}, algorithm={self.algorithm!r}, "
             f"orientation={self.orientation!r}, solver={self.solver!r}, "
             f"proven_optimal={self.proven_optimal!r}, "
-            f"bends_lower_bound={self.bends_lower_bound!r})"
+            f"bends_lower_bound={self.bends_lower_bound!r}"
+            + (f", clearance={self.clearance!r}, unseen={len(self.unseen)}"
+               if self.clearance is not None else "") + ")"
         )
 
 
@@ -198,6 +237,8 @@ def solve(
     orientation: Orientation = "auto",
     max_steps: Optional[int] = None,
     time_limit: Optional[float] = None,
+    clearance: Optional[float] = None,
+    unseen: Unseen = "raise",
 ) -> Route:
     """A route that covers the polygon under the chosen visibility model.
 
@@ -244,6 +285,19 @@ def solve(
         (``algorithm="optimal"``: StepLimitError; ``"auto"``: its best covering route). Ctrl-C
         (KeyboardInterrupt) stops any call within a few tens of milliseconds, with or without
         it.
+    clearance : float, optional
+        Plan for a robot whose square footprint of half-width r = ``clearance`` must stay
+        inside P: the route is its centre's, inside the erosion of P by the square [-r, r]^2
+        (exact; rounded inwards where x + r is not a double, docs/theory/clearance.md), in the
+        piece of it that holds ``start`` (else the largest). Coverage is judged on P itself,
+        seen from the centre, under ``visibility``, and checked exactly before the route is
+        returned. The route is never called optimal (``proven_optimal`` is False); its
+        ``bends_lower_bound`` is P's. ``Route.reachable`` is the robot's piece.
+    unseen : {"raise", "report"}
+        With a clearance, what happens when part of P stays unseen (a gap narrower than the
+        robot, a room behind a door it cannot pass): ``"raise"`` (default) raises
+        ClearanceError with an unseen point; ``"report"`` returns the route with the unseen
+        region in ``Route.unseen``. Nothing is silent either way.
 
     Returns
     -------
@@ -261,6 +315,9 @@ def solve(
         InvalidArgumentError): on
         polygons monotone in neither direction and from interior starts, every polygon but
         small ones.
+    ClearanceError
+        With a clearance: the robot fits nowhere in P, or part of P stays unseen (and
+        ``unseen="raise"``).
     InvalidArgumentError
         A bad option.
 
@@ -274,25 +331,122 @@ def solve(
     >>> r = orthowatch.solve(u, visibility="axis", start=(0, 0), algorithm="paper")
     >>> r.points.tolist(), r.algorithm, r.proven_optimal
     ([[0.0, 0.0], [0.0, 1.0], [3.0, 1.0]], 'paper', False)
+
+    A robot 1 wide (half-width 0.5) in a 5 x 4 room with a 1 x 1 pillar keeps 0.5 from every
+    wall and from the pillar:
+
+    >>> room = {"vertices": [(0, 0), (5, 0), (5, 4), (0, 4)],
+    ...         "holes": [[(2, 1.5), (3, 1.5), (3, 2.5), (2, 2.5)]]}
+    >>> r = orthowatch.solve(room, clearance=0.5)
+    >>> r.points.tolist(), r.clearance, r.proven_optimal
+    ([[1.5, 3.0], [3.5, 3.0], [3.5, 1.0]], 0.5, False)
+    >>> c = orthowatch.verify(room, r, clearance=0.5)
+    >>> c.covers, c.keeps_clearance
+    (True, True)
     """
     _check_option("visibility", visibility, VISIBILITY_MODELS)
     _check_option("algorithm", algorithm, ALGORITHMS)
     _check_option("orientation", orientation, ORIENTATIONS)
+    _check_option("unseen", unseen, UNSEEN_POLICIES)
     steps = _checked_max_steps(max_steps, algorithm)
     seconds = _checked_time_limit(time_limit, algorithm)
     outer, *holes = as_rings(polygon)
     start_point = _start_tuple(start)
+    r = _checked_clearance(clearance)
+    if r is not None:
+        return _solve_with_clearance(outer, holes, r, unseen == "report", visibility, algorithm,
+                                     start_point, orientation, steps, seconds)
     points, bends, length, frame, used, _, solver, proven = _core.solve(
         outer, visibility, algorithm, start_point, orientation, steps, holes, seconds
     )
     points.setflags(write=False)
-    # A copy, so that the bound computed later is the bound of the polygon solved now.
-    polygon_copy = None if proven else [np.array(r, dtype=np.float64, order="C")
-                                        for r in (outer, *holes)]
     return Route(
         points, int(bends), float(length), visibility, used, frame, solver, bool(proven),
-        polygon_copy, start_point,
+        _polygon=None if proven else _own_copy(outer, holes), _start=start_point,
     )
+
+
+def _own_copy(outer: np.ndarray, holes: List[np.ndarray]) -> List[np.ndarray]:
+    # A copy, so that the bound computed later is the bound of the polygon solved now.
+    return [np.array(r, dtype=np.float64, order="C") for r in (outer, *holes)]
+
+
+def _checked_clearance(clearance: Optional[float]) -> Optional[float]:
+    if clearance is None:
+        return None
+    if isinstance(clearance, bool) or not isinstance(clearance, (int, float, np.integer,
+                                                                np.floating)):
+        raise InvalidArgumentError(f"clearance must be a number, got {clearance!r}")
+    r = float(exact_float64(np.asarray([clearance], dtype=object))[0])
+    if not (r > 0 and np.isfinite(r)):
+        raise InvalidArgumentError(f"clearance must be finite and positive, got {clearance!r}")
+    return r
+
+
+def _rectangle_polygons(boxes: np.ndarray) -> Tuple[Dict[str, Any], ...]:
+    polygons = []
+    for x0, x1, y0, y1 in boxes.tolist():
+        ring = [(x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0)]
+        polygons.append({"type": "Polygon", "coordinates": [ring]})
+    return tuple(polygons)
+
+
+def _solve_with_clearance(outer: np.ndarray, holes: List[np.ndarray], r: float, report: bool,
+                          visibility: str, algorithm: str, start: Optional[Tuple[float, float]],
+                          orientation: str, steps: Optional[int],
+                          seconds: Optional[float]) -> Route:
+    (points, bends, length, frame, used, _, solver, piece, _pieces, _detours,
+     unseen_boxes) = _core.solve_with_clearance(outer, holes, r, report, visibility, algorithm,
+                                                start, orientation, steps, seconds)
+    points.setflags(write=False)
+    piece_outer, *piece_holes = piece
+    return Route(
+        points, int(bends), float(length), visibility, used, frame, solver, False,
+        clearance=r, reachable={"vertices": piece_outer, "holes": piece_holes},
+        unseen=_rectangle_polygons(unseen_boxes), _polygon=_own_copy(outer, holes),
+        _start=start,
+    )
+
+
+def eroded(polygon: PolygonLike, clearance: float) -> List[Dict[str, Any]]:
+    """Where the centre of a robot with a square footprint of half-width ``clearance`` may go.
+
+    The erosion of P by the square [-r, r]^2: the points c such that the square around c lies
+    in P. It is computed exactly, and regularised (where it is only a segment or a point, such
+    as a door exactly 2r wide, it counts as closed); where x + r is not a double, the side is
+    moved inwards to the nearest double, so the region returned always lies inside the exact
+    one (docs/theory/clearance.md). Where two parts would touch only at a corner, a sliver of
+    one is removed so that every piece is a valid polygon.
+
+    Parameters
+    ----------
+    polygon : array_like or geometry
+        Any orthogonal polygon, with holes or without, in the forms :func:`solve` accepts.
+    clearance : float
+        The half-width r >= 0 of the robot's square footprint.
+
+    Returns
+    -------
+    list of dict
+        The pieces, largest first, each ``{"vertices": (n, 2) array, "holes": [(m, 2) array,
+        ...]}`` (outer ring counter-clockwise, holes clockwise); empty when the robot fits
+        nowhere.
+
+    Examples
+    --------
+    >>> import orthowatch
+    >>> two_rooms = [(0, 0), (4, 0), (4, 1), (5, 1), (5, 0), (9, 0), (9, 3), (0, 3)]
+    >>> [p["vertices"].tolist() for p in orthowatch.eroded(two_rooms, 0.5)]
+    [[[0.5, 0.5], [3.5, 0.5], [3.5, 1.5], [5.5, 1.5], [5.5, 0.5], [8.5, 0.5], [8.5, 2.5], [0.5, 2.5]]]
+    >>> [p["vertices"].tolist() for p in orthowatch.eroded(two_rooms, 1.25)]  # the rooms split
+    [[[1.25, 1.25], [2.75, 1.25], [2.75, 1.75], [1.25, 1.75]], [[6.25, 1.25], [7.75, 1.25], [7.75, 1.75], [6.25, 1.75]]]
+    """
+    outer, *holes = as_rings(polygon)
+    if isinstance(clearance, bool) or not isinstance(clearance, (int, float, np.integer,
+                                                                np.floating)):
+        raise InvalidArgumentError(f"clearance must be a number, got {clearance!r}")
+    pieces = _core.eroded(outer, holes, float(clearance))
+    return [{"vertices": rings[0], "holes": list(rings[1:])} for rings in pieces]
 
 
 def bends_lower_bound(polygon: PolygonLike, start: Optional[Sequence[float]] = None) -> int:

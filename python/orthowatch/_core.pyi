@@ -19,6 +19,24 @@ def solve(
     holes: Holes = ...,
     time_limit: Optional[float] = None,
 ) -> Tuple[npt.NDArray[np.float64], int, float, str, str, float, str, bool]: ...
+def solve_with_clearance(
+    vertices: npt.NDArray[np.float64],
+    holes: Holes,
+    clearance: float,
+    report_unseen: bool,
+    visibility: str,
+    algorithm: str,
+    start: Optional[Tuple[float, float]] = None,
+    orientation: str = "auto",
+    max_steps: Optional[int] = None,
+    time_limit: Optional[float] = None,
+) -> Tuple[
+    npt.NDArray[np.float64], int, float, str, str, float, str,
+    List[npt.NDArray[np.float64]], int, int, npt.NDArray[np.float64],
+]: ...
+def eroded(
+    vertices: npt.NDArray[np.float64], holes: Holes, clearance: float
+) -> List[List[npt.NDArray[np.float64]]]: ...
 def bends_lower_bound(
     vertices: npt.NDArray[np.float64],
     start: Optional[Tuple[float, float]] = None,
@@ -41,3 +59,14 @@ def vertical_decomposition(
     Optional[Tuple[str, Optional[int]]],
 ]: ...
 def solver_table() -> List[Dict[str, Any]]: ...
+
+# A free piece of an occupancy grid: outer ring, holes, its cells, the cells each hole encloses.
+GridPiece = Tuple[npt.NDArray[np.float64], List[npt.NDArray[np.float64]], int, List[int]]
+
+def occupancy_grid_pieces(
+    mask: npt.NDArray[np.uint8],
+    resolution: float,
+    origin_x: float,
+    origin_y: float,
+    start: Optional[Tuple[float, float]] = None,
+) -> Tuple[Optional[GridPiece], npt.NDArray[np.uint64], int]: ...

@@ -70,14 +70,20 @@ def solver_table_text() -> str:
 # The public API in reading order: what a user calls, what it returns, then the errors.
 # Taken from the modules that define them (a test may wrap the package's own names).
 def _api_objects() -> List[Any]:
-    from . import _api, _decompose, _errors, _generate, _verify_api
+    from . import (_api, _covers, _decompose, _errors, _formats, _generate, _grid, _map_files,
+                   _plot, _svg, _verify_api)
 
-    return [_api.solve, _api.Route, _verify_api.verify, _verify_api.Coverage,
+    return [_api.solve, _api.Route, _verify_api.verify, _verify_api.Coverage, _covers.covers,
+            _api.eroded, _map_files.read_map, _grid.from_occupancy_grid, _grid.GridPolygon,
+            _plot.plot, _svg.to_svg, _formats.to_geojson, _formats.to_csv, _formats.to_pose_list,
+            _formats.to_ros_path, _formats.route_to_wkt, _formats.polygon_to_wkt,
+            _formats.polygon_from_wkt, _formats.route_from_wkt,
             _decompose.decompose, _decompose.Decomposition, _generate.generate,
             _api.solver_table, _api.as_vertex_array, _verify_api.as_route_array,
             _errors.OrthowatchError, _errors.InvalidPolygonError, _errors.NotMonotoneError,
             _errors.NotPathPolygonError, _errors.InvalidStartError, _errors.InvalidRouteError,
-            _errors.InvalidArgumentError]
+            _errors.InvalidArgumentError, _errors.StepLimitError, _errors.ClearanceError,
+            _errors.MissingDependencyError]
 
 
 def _heading(obj: Any) -> str:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Optional
+from typing import Optional, Tuple
 
 
 class OrthowatchError(Exception):
@@ -67,7 +67,31 @@ class StepLimitError(InvalidArgumentError):
     ``algorithm="auto"`` never raises it: it returns its best covering route instead."""
 
 
+class MissingDependencyError(OrthowatchError, ImportError):
+    """An optional dependency is not installed (matplotlib for ``plot``, Pillow for PNG maps);
+    the message says what to install. It is an ImportError too, so ``except ImportError``
+    catches it."""
+
+
+class ClearanceError(OrthowatchError):
+    """A robot of the requested clearance cannot do the job.
+
+    ``reason`` is ``"does_not_fit"`` (its square footprint fits nowhere in P) or
+    ``"part_unseen"`` (part of P stays unseen from every route this planner found where the
+    robot fits: a gap narrower than the robot, or a part of the building it cannot reach).
+    ``witness`` is an unseen point (x, y), None for ``"does_not_fit"``; ``pieces`` is the number
+    of pieces the robot's free space falls into. ``solve(..., unseen="report")`` returns the
+    route with the unseen region instead (``Route.unseen``).
+    """
+
+    reason: str = "does_not_fit"
+    witness: Optional[Tuple[float, float]] = None
+    pieces: int = 0
+
+
 __all__ = [
+    "ClearanceError",
+    "MissingDependencyError",
     "OrthowatchError",
     "InvalidPolygonError",
     "NotMonotoneError",

@@ -9,7 +9,7 @@ from typing import Any, Dict, List, Mapping, Optional, Tuple
 import numpy as np
 
 from . import _verify
-from ._api import VISIBILITY_MODELS, PolygonLike, Route, _check_option
+from ._api import VISIBILITY_MODELS, PolygonLike, Route, _check_option, _checked_clearance
 from ._rings import as_rings, exact_float64
 from ._errors import InvalidArgumentError, InvalidRouteError
 
@@ -33,6 +33,14 @@ class Coverage:
         A point of P that no point of the route sees, None when the route covers.
     visibility : str
         The model checked.
+    clearance : float or None
+        The robot half-width r checked (``verify(..., clearance=r)``), else None.
+    keeps_clearance : bool or None
+        With a clearance: the square [-r, r]^2 around every point of the route stays inside P
+        (checked exactly, without the solver's erosion). None without one.
+    clearance_violation : int or None
+        The first route point i whose square, swept to point i + 1, leaves P; None when the
+        route keeps its clearance (or none was checked).
     """
 
     covers: bool
@@ -40,6 +48,9 @@ class Coverage:
     uncovered_area: Fraction
     witness: Optional[Tuple[Fraction, Fraction]]
     visibility: str
+    clearance: Optional[float] = None
+    keeps_clearance: Optional[bool] = None
+    clearance_violation: Optional[int] = None
 
     @property
     def __geo_interface__(self) -> Dict[str, Any]:
@@ -101,7 +112,8 @@ def _geojson_polygon(rings: List[np.ndarray]) -> Dict[str, Any]:
     return {"type": "Polygon", "coordinates": closed}
 
 
-def verify(polygon: PolygonLike, route: RouteLike, *, visibility: str = "rect") -> Coverage:
+def verify(polygon: PolygonLike, route: RouteLike, *, visibility: str = "rect",
+           clearance: Optional[float] = None) -> Coverage:
     """Checks exactly whether ``route`` covers ``polygon`` under ``visibility``.
 
     The check is exact: CGAL's exact kernel joins the region the route sees and compares it with
@@ -117,6 +129,10 @@ def verify(polygon: PolygonLike, route: RouteLike, *, visibility: str = "rect") 
         Feature, or ``{"route": [...]}`` (the output of ``orthowatch solve --json``).
     visibility : {"rect", "axis"}
         The visibility model (docs/definitions.md).
+    clearance : float, optional
+        Also check that a robot with a square footprint of half-width ``clearance``, its centre
+        driving the route, stays inside P (``Coverage.keeps_clearance``). Coverage is still
+        judged from the route's points, on P.
 
     Returns
     -------
@@ -144,11 +160,16 @@ def verify(polygon: PolygonLike, route: RouteLike, *, visibility: str = "rect") 
     _check_option("visibility", visibility, VISIBILITY_MODELS)
     outer, *holes = as_rings(polygon)
     points = as_route_array(route)
+    r = _checked_clearance(clearance)
     covers, pieces, area, witness = _verify.verify(outer, points, visibility, holes=holes)
+    violation = None if r is None else _verify.clearance_violation(outer, points, r, holes=holes)
     return Coverage(
         covers=bool(covers),
         uncovered=[_geojson_polygon(rings) for rings in pieces],
         uncovered_area=Fraction(area),
         witness=None if witness is None else (Fraction(witness[0]), Fraction(witness[1])),
         visibility=visibility,
+        clearance=r,
+        keeps_clearance=None if r is None else violation is None,
+        clearance_violation=violation,
     )

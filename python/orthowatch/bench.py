@@ -38,6 +38,13 @@ whether ``verify`` accepts the route, then a summary (orthowatch/_plans_bench.py
 ``python -m orthowatch.bench --holes`` compares office plans with holes against hole-free ones
 of the same size: solve, bound and verify times (orthowatch/_holes_bench.py).
 
+``python -m orthowatch.bench --grid [--sizes 1000 2000 4000]`` turns an n x n occupancy grid of a
+generated building (rooms of 56 cells behind doors, walls 4 cells thick, pillars, laser noise,
+unknown all round) into a polygon with ``orthowatch.from_occupancy_grid`` and prints its time
+(target, issue 22: <= 1 s at 4000 x 4000), the core's share (``_core.occupancy_grid_pieces`` on
+the mask), one ``np.sum`` pass over the same grid and the ratio of the two, the polygon's vertices
+(all rings) and holes, the free pieces and the cells dropped at corner contacts.
+
 ``python -m orthowatch.bench --verify`` prints instead, for n = 10^2 ... 10^5, the time of
 ``orthowatch.verify`` (exact, CGAL) on the paper's route under both models (target: <= 2 s at
 10^4 vertices, near-linear growth), with the route's size and time per vertex.
@@ -115,6 +122,64 @@ HEADER = (
     f"{'n':>10} {'cpp ms':>9} {'python ms':>10} {'ref ms':>10} {'sum ms':>8} {'ratio':>7} "
     f"{'py/cpp':>7} {'ns/vertex':>10} {'peak MB':>8}"
 )
+
+
+GRID_SIZES = [1000, 2000, 4000]
+_ROOM_CELLS, _WALL_CELLS, _DOOR_CELLS = 56, 4, 18
+
+
+def building_grid(n: int, seed: int = 0) -> np.ndarray:
+    """An n x n int8 occupancy grid (nav_msgs values) of a building: a square of rooms, each with
+    a door east and north, a pillar in every other room, random specks of laser noise, and
+    unknown cells all round."""
+    rng = np.random.default_rng(seed)
+    step = _ROOM_CELLS + _WALL_CELLS
+    margin = n // 100 + 2
+    rooms = max(1, (n - 2 * margin - _WALL_CELLS) // step)
+    size = rooms * step + _WALL_CELLS
+    grid = np.full((n, n), -1, dtype=np.int8)
+    inside = grid[margin:margin + size, margin:margin + size]
+    inside[...] = 0
+    wall = np.arange(size) % step < _WALL_CELLS
+    inside[wall, :] = 100
+    inside[:, wall] = 100
+    for ry in range(rooms):
+        for rx in range(rooms):
+            y0, x0 = _WALL_CELLS + ry * step, _WALL_CELLS + rx * step
+            dy, dx, py, px = rng.integers(2, _ROOM_CELLS - _DOOR_CELLS - 2, size=4)
+            if rx + 1 < rooms:
+                inside[y0 + dy:y0 + dy + _DOOR_CELLS, x0 + _ROOM_CELLS:x0 + step] = 0
+            if ry + 1 < rooms:
+                inside[y0 + _ROOM_CELLS:y0 + step, x0 + dx:x0 + dx + _DOOR_CELLS] = 0
+            if (rx + ry) % 2:
+                inside[y0 + py + 4:y0 + py + 10, x0 + px + 4:x0 + px + 10] = 100
+    specks = rng.integers(0, size, size=(size * size // 5000, 2))
+    values = inside[specks[:, 0], specks[:, 1]]
+    inside[specks[:, 0], specks[:, 1]] = np.where(values == 0, 100, 0)
+    return grid
+
+
+def grid_table(sizes: List[int], repeat: int) -> None:
+    """from_occupancy_grid on generated buildings of n x n cells, against one np.sum pass."""
+    from . import _core
+    from ._grid import _free_mask, from_occupancy_grid
+
+    print("orthowatch.bench --grid: from_occupancy_grid on an n x n building grid (0.05 m "
+          "cells; rooms, doors, pillars, noise); ms and core ms (the C++ on the mask) min of "
+          "repeats; ratio = ms / one np.sum pass over the grid")
+    print(f"{'n':>6} {'ms':>9} {'core ms':>9} {'sum ms':>8} {'ratio':>7} {'vertices':>9} "
+          f"{'holes':>6} {'pieces':>7} {'dropped':>8}")
+    for n in sizes:
+        grid = building_grid(n, seed=n)
+        result = from_occupancy_grid(grid, 0.05, (-100.0, -100.0))
+        seconds = _best_of(repeat, lambda: from_occupancy_grid(grid, 0.05, (-100.0, -100.0)))
+        mask = _free_mask(grid, 25)
+        core = _best_of(repeat, lambda: _core.occupancy_grid_pieces(mask, 0.05, -100.0, -100.0))
+        numpy_sum = _best_of(3 * repeat, lambda: np.sum(grid))
+        vertices = len(result.vertices) + sum(len(h) for h in result.holes)
+        print(f"{n:>6d} {seconds * 1e3:>9.3f} {core * 1e3:>9.3f} {numpy_sum * 1e3:>8.3f} "
+              f"{seconds / numpy_sum:>7.1f} {vertices:>9d} {len(result.holes):>6d} "
+              f"{result.pieces:>7d} {result.dropped_cells:>8d}", flush=True)
 
 
 VERIFY_SIZES = [10**2, 10**3, 10**4, 10**5]
@@ -406,6 +471,8 @@ def main(argv: List[str] | None = None) -> int:
                         help="run auto over the floor plans in a file or a folder")
     parser.add_argument("--holes", action="store_true",
                         help="office plans with holes against hole-free ones of the same size")
+    parser.add_argument("--grid", action="store_true",
+                        help="occupancy grids of a generated building to polygons")
     parser.add_argument("--one", type=int, help=argparse.SUPPRESS)  # child process mode
     args = parser.parse_args(argv)
     if args.plans:
@@ -418,6 +485,9 @@ def main(argv: List[str] | None = None) -> int:
         optimal_axis_float_table(args.sizes or OPTIMAL_SIZES, args.count)
         for visibility in ("rect", "axis"):
             optimal_search_table(args.sizes or OPTIMAL_SIZES, args.count, visibility)
+        return 0
+    if args.grid:
+        grid_table(args.sizes or GRID_SIZES, args.repeat)
         return 0
     if args.verify:
         verify_table(args.sizes or VERIFY_SIZES)

@@ -1,58 +1,140 @@
 """The ``orthowatch`` command line.
 
-    orthowatch solve FILE [--visibility rect|axis] [--algorithm auto|paper|heuristic|optimal]
-                     [--start X Y] [--orientation auto|x|y] [--max-steps N]
-                     [--time-limit SECONDS] [--max-input-mb MB] [--json]
-    orthowatch verify POLYGON_FILE ROUTE_FILE [--visibility rect|axis] [--max-input-mb MB]
-                      [--json]
+    orthowatch solve FILE [FILE ...] [--visibility rect|axis]
+                     [--algorithm auto|paper|heuristic|optimal] [--start X Y]
+                     [--orientation auto|x|y] [--max-steps N] [--time-limit SECONDS]
+                     [--clearance R] [--unseen raise|report] [--align none|auto]
+                     [--simplify S] [--format text|json|geojson|csv|wkt|ros-path] [--json]
+                     [--frame-id ID] [--svg OUT.svg] [--out DIR] [--max-input-mb MB]
+    orthowatch verify POLYGON_FILE ROUTE_FILE [--visibility rect|axis] [--clearance R]
+                      [--format text|json|geojson] [--json] [--check] [--svg OUT.svg]
+                      [--max-input-mb MB]
     orthowatch solvers [--markdown]
 
-A polygon file is JSON ``{"vertices": [[x, y], ...], "holes": [[[x, y], ...], ...]}`` ("holes"
-optional) or a GeoJSON Polygon (interior rings are holes), Feature, or MultiPolygon or
-FeatureCollection of one piece; a route
-file is JSON ``{"route": [[x, y], ...]}`` (``solve --json`` output as is) or a GeoJSON
-LineString / Point / Feature; ``-`` reads stdin.
+Input. A polygon file is JSON ``{"vertices": [[x, y], ...], "holes": [[[x, y], ...], ...]}``
+("holes" optional), a GeoJSON Polygon (interior rings are holes), Feature, or MultiPolygon or
+FeatureCollection of one piece, or WKT: a POLYGON (holes allowed) or a MULTIPOLYGON of one
+piece. A route file is JSON ``{"route": [[x, y], ...]}`` (``solve --format json`` output as
+is), a GeoJSON LineString / Point / Feature, or a WKT LINESTRING / POINT. Files ending in .wkt
+are read as WKT, in .json or .geojson as JSON; any other file, and ``-`` (stdin), by content
+(WKT when it starts with a WKT keyword). WKT coordinates are read exactly, as JSON's are: each
+is the double nearest its decimal text. A file ending in .yaml or .yml is a ROS map_server map
+(orthowatch.read_map): its free space becomes the polygon, the piece holding --start (given in
+the map's frame) or else the largest; ``--align auto`` plans in the frame of the dominant wall
+direction and prints the route in the map's frame (then rotated, so no longer exact) with
+"angle" in degrees; ``--simplify S`` removes staircase steps smaller than S.
 
-Numbers in JSON: route and region coordinates are the input's own doubles, printed as integers
-when integral and below 2^53, else in the shortest form that reads back as the same double. An
-exact value (a length, summed exactly from the route's points; an area; a witness) prints as a
-JSON integer when it is one, however large, else as the nearest double, and as a JSON string
-"p/q" holding it exactly when that double would not be finite (beyond 1.8e308).
+Robots with a size. ``--clearance R`` plans for a robot whose square footprint of half-width R
+must stay inside the polygon (orthowatch.solve(..., clearance=R)): the route is the robot's
+centre, and it sees the whole polygon or the command fails with one line naming an unseen
+point; ``--unseen report`` prints the route anyway, with the unseen region ("unseen" in the
+json format). ``verify --clearance R`` also checks the footprint.
+
+Output formats (``--format``; ``--json`` is ``--format json``). ``solve``:
+  text      (default) a summary for people: bends, length, the points.
+  json      one line: ``{"route": [[x, y], ...], "bends": int, "length": number,
+            "visibility": str, "algorithm": str, "orientation": "x" | "y", "solver": str,
+            "proven_optimal": bool, "bends_lower_bound": int}`` (``solver`` names the row of
+            the solver table that ran; no covering route has fewer bends than
+            ``bends_lower_bound``); with --clearance also "clearance" and "unseen" (GeoJSON
+            Polygon geometries, empty when the route covers).
+  geojson   one line: a FeatureCollection of the polygon (a Polygon with its holes, outer ring
+            counter-clockwise, properties {"role": "polygon"}) and the route (a LineString, or a
+            Point for a one-point route, properties "role": "route", "bends", "length",
+            "bends_lower_bound", "algorithm", "visibility", "orientation", "solver",
+            "proven_optimal").
+  csv       waypoints: the header ``x,y,heading``, one line per point; heading is the direction
+            of the next segment in radians counter-clockwise from the x axis (0, pi/2, pi,
+            -pi/2), the last point repeating the heading before it (a one-point route: 0).
+  wkt       one line: ``LINESTRING (x y, ...)``, or ``POINT (x y)`` for a one-point route.
+  ros-path  one line shaped like ROS's nav_msgs/Path: ``{"header": {"frame_id": ID}, "poses":
+            [{"header": {"frame_id": ID}, "pose": {"position": {"x", "y", "z"},
+            "orientation": {"x", "y", "z", "w"}}}, ...]}``, the orientation the quaternion of
+            the yaw = the heading above, ID from ``--frame-id`` (default map); no stamps.
+``verify``:
+  text      (default) whether the route covers, and if not how much is unseen and where.
+  json      one line: ``{"covers": bool, "uncovered_area": number, "uncovered": [GeoJSON
+            Polygon geometries], "witness": [x, y] | null}``; with --clearance also
+            "clearance", "keeps_clearance" (bool) and "clearance_violation" (the first route
+            point whose footprint, swept to the next point, leaves the polygon, or null).
+  geojson   one line: a FeatureCollection of the polygon (properties "role": "polygon",
+            "visibility", "covers", "uncovered_area"), the route ("role": "route", "bends",
+            "length"), each unseen piece ("role": "uncovered") and the witness, a point no
+            point of the route sees ("role": "witness").
+``--svg OUT.svg`` also draws the polygon, the route (start, end and bends marked) and, for
+``verify``, the unseen region into an SVG file (orthowatch.to_svg). ``solvers`` prints the
+solver table.
+
+Numbers in the output: route and region coordinates are the input's own doubles, printed as
+integers when integral and below 2^53, else in the shortest form that reads back as the same
+double (in every format, CSV and WKT included). An exact value (a length, summed exactly from
+the route's points; an area; a witness) prints as a JSON integer when it is one, however
+large, else as the nearest double, and as a JSON string "p/q" holding it exactly when that
+double would not be finite (beyond 1.8e308). A reader that needs floats (a ROS message) converts
+integers with float().
+
+Batches. ``orthowatch solve plans/*.json --out results/`` (several FILEs, or one with
+``--out``) solves each file in turn and prints one JSON line per file on stdout: ``{"file":
+FILE, "output": PATH, ...the json format's keys}``, or ``{"file": FILE, "error": "one line"}``
+when that file fails, and the batch goes on. With ``--out DIR`` (created if missing) each
+result is written to DIR/NAME.EXT, NAME the input's name without its extension, EXT that of
+the format (.txt, .json, .geojson, .csv, .wkt; .json for ros-path); without it only the lines
+are printed (and --format can only be json or text). Before it starts, a batch refuses ``-``,
+``--svg``, two inputs that would write the same result file and a result that would overwrite
+its input. A progress bar (and at the end a count of the files solved and failed) is drawn on
+stderr when stderr is a terminal; otherwise nothing goes to stderr but an error that stops the
+whole batch.
 
 Input files are read up to a size limit, 256 MiB by default (``--max-input-mb``); a larger one
-is refused before it is parsed. Errors, including a failure to write the output (a full disk,
-a closed pipe), print one line on stderr and exit with status 2; Ctrl-C prints one line and
-exits with status 130.
+is refused before it is parsed.
 
-``solve --json`` prints one line: ``{"route": [[x, y], ...], "bends": int, "length": number,
-"visibility": str, "algorithm": str, "orientation": "x" | "y", "solver": str,
-"proven_optimal": bool, "bends_lower_bound": int}`` (``solver`` names the row of the solver
-table that ran; no covering route has fewer bends than ``bends_lower_bound``).
-``verify --json`` prints ``{"covers": bool, "uncovered_area": number, "uncovered": [GeoJSON
-Polygon geometries], "witness": [x, y] | null}``. ``verify`` exits with status 0 whether or not
-the route covers. ``solvers`` prints the solver table. Bad input prints one line on stderr and
-exits with status 2.
+Exit status: 0 on success (``verify`` without ``--check``: whether or not the route covers);
+1 from ``verify --check`` when the route does not cover (or its footprint leaves the polygon); 2 on bad input, a bad command line or
+a failure to write the output (a full disk, a closed pipe), each with one line on stderr (a bad
+command line's ends with a short usage), and at the end of a batch in which any file failed;
+130 on Ctrl-C, with one line on stderr.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import os
 import sys
-from fractions import Fraction
-from typing import Any, Dict, List, NoReturn, Optional, Sequence
+from pathlib import Path
+from typing import Any, Callable, Dict, List, NoReturn, Optional, Sequence, TextIO, Tuple
+
+import numpy as np
 
 from . import __version__
-from ._api import ALGORITHMS, ORIENTATIONS, VISIBILITY_MODELS, Route, solve
-from ._errors import OrthowatchError
+from ._api import ALGORITHMS, ORIENTATIONS, UNSEEN_POLICIES, VISIBILITY_MODELS, Route, solve
+from ._errors import InvalidArgumentError, OrthowatchError
 from ._docs import solver_table_markdown, solver_table_text
+from ._formats import (coordinate_number, exact_length, exact_number, looks_like_wkt,
+                       polygon_from_wkt, route_from_wkt, route_to_wkt, to_csv, to_geojson,
+                       to_ros_path)
+from ._grid import GridPolygon
+from ._map_files import read_map
+from ._svg import to_svg
 from ._verify_api import Coverage, verify
 
+EXIT_NOT_COVERED = 1  # verify --check only
 EXIT_BAD_INPUT = 2
 EXIT_INTERRUPTED = 130  # 128 + SIGINT, as shells report it
 DEFAULT_MAX_INPUT_MB = 256
+DEFAULT_FRAME_ID = "map"
 _CHUNK = 1 << 20
+
+SOLVE_FORMATS = ("text", "json", "geojson", "csv", "wkt", "ros-path")
+VERIFY_FORMATS = ("text", "json", "geojson")
+# The extension of a batch's result files, by format.
+_EXTENSIONS = {"text": ".txt", "json": ".json", "geojson": ".geojson", "csv": ".csv",
+               "wkt": ".wkt", "ros-path": ".json"}
+
+# The numbers' rules live in _formats, shared with the Python writers.
+_number = coordinate_number
+_exact_number = exact_number
 
 
 class _InputError(Exception):
@@ -60,48 +142,146 @@ class _InputError(Exception):
 
 
 class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> NoReturn:  # one line instead of usage + message
-        raise _InputError(message)
+    """A parser whose errors are one line: the message, then a one-line usage."""
+
+    one_line_usage = ""
+    commands: Dict[str, "_Parser"] = {}  # the top-level parser's subcommands
+
+    def error(self, message: str) -> NoReturn:
+        usage = self.one_line_usage or f"{self.prog} [options]"
+        raise _InputError(f"{message}; usage: {usage} (see {self.prog} --help)")
 
 
-def _build_parser() -> argparse.ArgumentParser:
+# ---------------------------------------------------------------------------------------------
+# The parser
+# ---------------------------------------------------------------------------------------------
+
+
+def _parse(parser: _Parser, argv: Optional[Sequence[str]]) -> argparse.Namespace:
+    """The arguments; an unknown option is reported with its command's usage, not the
+    top-level one (argparse would leave that to the top-level parser)."""
+    args, extra = parser.parse_known_args(list(argv) if argv is not None else None)
+    if extra:
+        parser.commands[args.command].error(f"unrecognized arguments: {' '.join(extra)}")
+    return args
+
+
+def _build_parser() -> _Parser:
     parser = _Parser(prog="orthowatch", description="Watchman routes in orthogonal polygons.")
+    parser.one_line_usage = "orthowatch {solve,verify,solvers} ..."
     parser.add_argument("--version", action="version", version=f"orthowatch {__version__}")
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     solve_cmd = commands.add_parser("solve", help="compute a covering route")
-    solve_cmd.add_argument("file", help="polygon JSON or GeoJSON file, '-' for stdin")
-    solve_cmd.add_argument("--visibility", choices=VISIBILITY_MODELS, default="rect")
-    solve_cmd.add_argument("--algorithm", choices=ALGORITHMS, default="auto",
-                           help="auto (default): optimal where it finishes (monotone "
-                           "polygons; small others, by a search), else heuristic")
-    solve_cmd.add_argument("--orientation", choices=ORIENTATIONS, default="auto")
-    solve_cmd.add_argument("--start", nargs=2, type=float, metavar=("X", "Y"),
-                           help="where the route begins: any point of the polygon (paper: on "
-                           "its boundary)")
-    solve_cmd.add_argument("--max-steps", type=int, metavar="N",
-                           help="step limit of algorithm 'optimal''s exact programmes "
-                           "and search (also under auto)")
-    solve_cmd.add_argument("--time-limit", type=float, metavar="SECONDS",
-                           help="time limit of algorithm 'optimal''s exact programmes and "
-                           "search (also under auto, which then returns its best route)")
-    solve_cmd.add_argument("--json", action="store_true", help="print one JSON object")
-    _add_input_limit(solve_cmd)
+    _add_solve(solve_cmd)
     verify_cmd = commands.add_parser("verify", help="check exactly whether a route covers")
-    verify_cmd.add_argument("polygon_file", help="polygon JSON or GeoJSON file, '-' for stdin")
-    verify_cmd.add_argument("route_file", help="route JSON or GeoJSON file, '-' for stdin")
-    verify_cmd.add_argument("--visibility", choices=VISIBILITY_MODELS, default="rect")
-    verify_cmd.add_argument("--json", action="store_true", help="print one JSON object")
-    _add_input_limit(verify_cmd)
+    _add_verify(verify_cmd)
     solvers_cmd = commands.add_parser(
         "solvers", help="print the solver table: which solver runs for which case")
-    solvers_cmd.add_argument("--markdown", action="store_true", help="as a Markdown table")
+    solvers_cmd.one_line_usage = "orthowatch solvers [--markdown]"
+    solvers_cmd.add_argument("--markdown", action="store_true",
+                             help="as a Markdown table (default: a listing for the terminal)")
+    parser.commands = {"solve": solve_cmd, "verify": verify_cmd, "solvers": solvers_cmd}
     return parser
 
 
-def _add_input_limit(command: argparse.ArgumentParser) -> None:
-    command.add_argument("--max-input-mb", type=float, default=DEFAULT_MAX_INPUT_MB, metavar="MB",
-                         help=f"refuse input files larger than this (default "
-                         f"{DEFAULT_MAX_INPUT_MB} MiB)")
+def _add_solve(cmd: _Parser) -> None:
+    cmd.one_line_usage = "orthowatch solve FILE [FILE ...] [options]"
+    cmd.add_argument("file", nargs="+", metavar="FILE",
+                     help="polygon file (JSON, GeoJSON, WKT or a ROS map_server .yaml map), "
+                     "'-' for stdin; several FILEs (or --out) make a batch")
+    _add_visibility(cmd)
+    cmd.add_argument("--algorithm", choices=ALGORITHMS, default="auto",
+                     help="auto: optimal where it finishes (monotone polygons; small others, "
+                     "by a search), else heuristic (default: %(default)s)")
+    cmd.add_argument("--orientation", choices=ORIENTATIONS, default="auto",
+                     help="x solves the polygon as given, y with x and y swapped, auto every "
+                     "frame that applies (default: %(default)s)")
+    cmd.add_argument("--start", nargs=2, type=float, metavar=("X", "Y"),
+                     help="where the route begins: any point of the polygon (paper: on its "
+                     "boundary) (default: none, the route may begin anywhere)")
+    cmd.add_argument("--max-steps", type=int, metavar="N",
+                     help="step limit of algorithm 'optimal''s exact programmes and search "
+                     "(also under auto) (default: the solver table's limit)")
+    cmd.add_argument("--time-limit", type=float, metavar="SECONDS",
+                     help="time limit of algorithm 'optimal''s exact programmes and search "
+                     "(also under auto, which then returns its best route) (default: none)")
+    cmd.add_argument("--clearance", type=float, metavar="R",
+                     help="plan for a robot whose square footprint of half-width R must stay "
+                     "inside the polygon: the route is its centre's (default: none, a point "
+                     "robot)")
+    cmd.add_argument("--unseen", choices=UNSEEN_POLICIES, default="raise",
+                     help="with --clearance, when part of the polygon stays unseen: raise "
+                     "an error, or report the route with the unseen region (default: "
+                     "%(default)s)")
+    cmd.add_argument("--align", choices=("none", "auto"), default="none",
+                     help="map files: plan in the frame of the dominant wall direction, the "
+                     "route printed in the map's frame with the angle (default: %(default)s, "
+                     "the map's own axes)")
+    cmd.add_argument("--simplify", type=float, metavar="S",
+                     help="map files: remove staircase steps smaller than S metres, staying "
+                     "inside the free space (default: none)")
+    _add_format(cmd, SOLVE_FORMATS)
+    cmd.add_argument("--frame-id", metavar="ID",
+                     help=f"the frame_id of --format ros-path (default: {DEFAULT_FRAME_ID})")
+    cmd.add_argument("--svg", metavar="OUT.svg",
+                     help="also draw the polygon and the route into this SVG file (default: "
+                     "none)")
+    cmd.add_argument("--out", metavar="DIR",
+                     help="write one result file per FILE into DIR, in the --format, and "
+                     "print one JSON line per FILE (default: none; several FILEs without it "
+                     "print only the lines)")
+    _add_input_limit(cmd)
+
+
+def _add_verify(cmd: _Parser) -> None:
+    cmd.one_line_usage = "orthowatch verify POLYGON_FILE ROUTE_FILE [options]"
+    cmd.add_argument("polygon_file", metavar="POLYGON_FILE",
+                     help="polygon file (JSON, GeoJSON, WKT or a ROS map .yaml), '-' for "
+                     "stdin")
+    cmd.add_argument("route_file", metavar="ROUTE_FILE",
+                     help="route file (JSON, GeoJSON or WKT), '-' for stdin")
+    _add_visibility(cmd)
+    cmd.add_argument("--clearance", type=float, metavar="R",
+                     help="also check that a robot with a square footprint of half-width R, "
+                     "its centre on the route, stays inside the polygon (default: none)")
+    _add_format(cmd, VERIFY_FORMATS)
+    cmd.add_argument("--check", action="store_true",
+                     help="exit with status 1 when the route does not cover (or, with "
+                     "--clearance, the footprint leaves the polygon) (default: status 0 "
+                     "either way)")
+    cmd.add_argument("--svg", metavar="OUT.svg",
+                     help="also draw the polygon, the route and the unseen region into this "
+                     "SVG file (default: none)")
+    _add_input_limit(cmd)
+
+
+def _add_visibility(cmd: argparse.ArgumentParser) -> None:
+    cmd.add_argument("--visibility", choices=VISIBILITY_MODELS, default="rect",
+                     help="the visibility model, docs/definitions.md (default: %(default)s)")
+
+
+def _add_format(cmd: argparse.ArgumentParser, formats: Tuple[str, ...]) -> None:
+    # No default here: --json and --format must be told apart to refuse a conflict.
+    cmd.add_argument("--format", choices=formats,
+                     help="what to print (default: text, a summary for people)")
+    cmd.add_argument("--json", action="store_true", help="the same as --format json")
+
+
+def _add_input_limit(cmd: argparse.ArgumentParser) -> None:
+    cmd.add_argument("--max-input-mb", type=float, default=DEFAULT_MAX_INPUT_MB, metavar="MB",
+                     help="refuse input files larger than this many MiB (default: "
+                     "%(default)s)")
+
+
+def _output_format(args: argparse.Namespace) -> str:
+    if args.json and args.format not in (None, "json"):
+        raise _InputError(f"--json is --format json; it conflicts with --format {args.format}")
+    return "json" if args.json else (args.format or "text")
+
+
+# ---------------------------------------------------------------------------------------------
+# Reading files
+# ---------------------------------------------------------------------------------------------
 
 
 def _read_bytes(path: str, limit: int) -> bytes:
@@ -120,15 +300,18 @@ def _read_bytes(path: str, limit: int) -> bytes:
             chunks.append(chunk)
 
 
-def _read_json(path: str, limit_mb: float = DEFAULT_MAX_INPUT_MB) -> Any:
+def _read_text(path: str, limit_mb: float) -> str:
     try:
-        text = _read_bytes(path, int(limit_mb * 2**20)).decode("utf-8")
+        return _read_bytes(path, int(limit_mb * 2**20)).decode("utf-8")
     except OSError as exc:
         raise _InputError(f"cannot read {path}: {exc.strerror or exc}") from None
     except UnicodeDecodeError:
         raise _InputError(f"cannot read {path}: not UTF-8 text") from None
     except MemoryError:
         raise _InputError(f"cannot read {path}: out of memory") from None
+
+
+def _parse_json(path: str, text: str) -> Any:
     try:
         return json.loads(text)
     except json.JSONDecodeError as exc:
@@ -141,23 +324,127 @@ def _read_json(path: str, limit_mb: float = DEFAULT_MAX_INPUT_MB) -> Any:
         raise _InputError(f"{path}: out of memory while parsing") from None
 
 
-def _number(v: float) -> Any:
-    """Integral floats print as integers, everything else as the shortest round-trip float."""
-    return int(v) if float(v).is_integer() and abs(v) < 2**53 else float(v)
+def _read_json(path: str, limit_mb: float = DEFAULT_MAX_INPUT_MB) -> Any:
+    return _parse_json(path, _read_text(path, limit_mb))
+
+
+def _json_object(path: str, text: str, what: str) -> Dict[str, Any]:
+    data = _parse_json(path, text)
+    if not isinstance(data, dict):
+        raise _InputError(f"{path}: expected a JSON object with {what} or GeoJSON")
+    return data
+
+
+def _wkt(path: str, text: str, reader: Callable[[str], Dict[str, Any]]) -> Dict[str, Any]:
+    try:
+        return reader(text)
+    except InvalidArgumentError as exc:  # the text is no such WKT: say which file
+        raise _InputError(f"{path}: {exc}") from None
+
+
+def _extension(path: str) -> str:
+    return "" if path == "-" else os.path.splitext(path)[1].lower()
+
+
+def _json_polygon(path: str, args: argparse.Namespace) -> Any:
+    return _json_object(path, _read_text(path, args.max_input_mb), "'vertices'")
+
+
+def _wkt_polygon(path: str, args: argparse.Namespace) -> Any:
+    return _wkt(path, _read_text(path, args.max_input_mb), polygon_from_wkt)
+
+
+def _sniffed_polygon(path: str, args: argparse.Namespace) -> Any:
+    text = _read_text(path, args.max_input_mb)
+    if looks_like_wkt(text):
+        return _wkt(path, text, polygon_from_wkt)
+    return _json_object(path, text, "'vertices'")
+
+
+# Polygon files by extension; stdin and other extensions go by content (_sniffed_polygon).
+# The extension point for new kinds of file: a loader takes (path, args) and returns any polygon
+# form solve takes, reading what options it needs from args (a ROS map_server .yaml with its
+# image, and --clearance, are meant to come in here).
+def _map_polygon(path: str, args: argparse.Namespace) -> GridPolygon:
+    """A ROS map_server map: the free piece holding --start (in the map's frame), else the
+    largest, in the map's axes unless solve --align auto."""
+    align = getattr(args, "align", "none")
+    return read_map(path, align="auto" if align == "auto" else None,
+                    simplify=getattr(args, "simplify", None), start=getattr(args, "start", None))
+
+
+_POLYGON_LOADERS: Dict[str, Callable[[str, argparse.Namespace], Any]] = {
+    ".json": _json_polygon,
+    ".geojson": _json_polygon,
+    ".wkt": _wkt_polygon,
+    ".yaml": _map_polygon,
+    ".yml": _map_polygon,
+}
+
+
+def _load_polygon(path: str, args: argparse.Namespace) -> Any:
+    """The polygon in the polygon file at `path` ('-': stdin), in a form solve takes."""
+    return _POLYGON_LOADERS.get(_extension(path), _sniffed_polygon)(path, args)
+
+
+def _load_route(path: str, args: argparse.Namespace) -> Any:
+    """The route in the route file at `path` ('-': stdin), in a form verify takes."""
+    text = _read_text(path, args.max_input_mb)
+    if _extension(path) == ".wkt" or (_extension(path) not in (".json", ".geojson")
+                                      and looks_like_wkt(text)):
+        return _wkt(path, text, route_from_wkt)
+    return _json_object(path, text, "'route'")
+
+
+def _write_file(path: Path, text: str) -> None:
+    try:
+        with open(path, "w", encoding="utf-8", newline="") as f:
+            f.write(text)
+    except OSError as exc:
+        raise _InputError(f"cannot write {path}: {exc.strerror or exc}") from None
+
+
+# ---------------------------------------------------------------------------------------------
+# What solve and verify print
+# ---------------------------------------------------------------------------------------------
+
+
+def _count(n: int, noun: str) -> str:
+    """'1 bend', '2 bends': the count with its noun in the right number."""
+    return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
 
 
 def _route_json(route: Route) -> Dict[str, Any]:
     return {
         "route": [[_number(x), _number(y)] for x, y in route.points],
         "bends": route.bends,
-        "length": _exact_number(_exact_length(route)),
+        "length": _exact_number(exact_length(route.points)),
         "visibility": route.visibility,
         "algorithm": route.algorithm,
         "orientation": route.orientation,
         "solver": route.solver,
         "proven_optimal": route.proven_optimal,
         "bends_lower_bound": route.bends_lower_bound,
+        **_clearance_keys(route),
     }
+
+
+def _clearance_keys(route: Route) -> Dict[str, Any]:
+    if route.clearance is None:
+        return {}
+    return {"clearance": _number(route.clearance), "unseen": [
+        {"type": "Polygon", "coordinates": [[[_number(x), _number(y)] for x, y in ring]
+                                            for ring in p["coordinates"]]}
+        for p in route.unseen]}
+
+
+def _clearance_summary(route: Route) -> str:
+    if route.clearance is None:
+        return ""
+    if not route.unseen:
+        return f"\n  clearance {_number(route.clearance)}: the robot's square stays inside"
+    return (f"\n  clearance {_number(route.clearance)}: the robot's square stays inside; "
+            f"{_count(len(route.unseen), 'unseen rectangle')} left (--unseen report)")
 
 
 def _route_summary(route: Route) -> str:
@@ -165,43 +452,38 @@ def _route_summary(route: Route) -> str:
     return (
         f"route ({route.visibility} visibility, {route.algorithm} algorithm, "
         f"{route.orientation} frame): "
-        f"{route.bends} bends (at least {route.bends_lower_bound} needed"
+        f"{_count(route.bends, 'bend')} (at least {route.bends_lower_bound} needed"
         f"{', proven optimal' if route.proven_optimal else ''}), length {_number(route.length)}"
-        f"\n  {pts}"
+        f", {_count(len(route.points), 'point')}"
+        f"\n  {pts}" + _clearance_summary(route)
     )
 
 
-def _exact_length(route: Route) -> Fraction:
-    """The route's length summed exactly from its points (Route.length is that sum rounded)."""
-    pts = [(Fraction(float(x)), Fraction(float(y))) for x, y in route.points]
-    return sum((abs(b[0] - a[0]) + abs(b[1] - a[1]) for a, b in zip(pts, pts[1:])), Fraction(0))
+def _json_numbers(obj: Any) -> Any:
+    """The Python writers' floats printed by the coordinate rule (integral ones as integers)."""
+    if isinstance(obj, float):
+        return _number(obj)
+    if isinstance(obj, dict):
+        return {key: _json_numbers(value) for key, value in obj.items()}
+    if isinstance(obj, list):
+        return [_json_numbers(value) for value in obj]
+    return obj
 
 
-def _read_object(path: str, what: str, limit_mb: float) -> Dict[str, Any]:
-    data = _read_json(path, limit_mb)
-    if not isinstance(data, dict):
-        raise _InputError(f"{path}: expected a JSON object with {what} or GeoJSON")
-    return data
-
-
-def _run_solve(args: argparse.Namespace) -> None:
-    data = _read_object(args.file, "'vertices'", args.max_input_mb)
-    route = solve(
-        data, visibility=args.visibility, algorithm=args.algorithm, start=args.start,
-        orientation=args.orientation, max_steps=args.max_steps, time_limit=args.time_limit,
-    )
-    print(json.dumps(_route_json(route)) if args.json else _route_summary(route))
-
-
-def _exact_number(v: Fraction) -> Any:
-    """The exact rational as a JSON number: an int when integral, else the nearest double; as
-    the string "p/q" when that double would not be finite."""
-    if v.denominator == 1:
-        return int(v)
-    try:
-        return float(v)
-    except OverflowError:
-        return f"{v.numerator}/{v.denominator}"
+def _render_route(fmt: str, polygon: Any, route: Route, args: argparse.Namespace) -> str:
+    """The solve output in format `fmt`, ending with a newline."""
+    if fmt == "text":
+        return _route_summary(route) + "\n"
+    if fmt == "json":
+        return json.dumps(_route_json(route)) + "\n"
+    if fmt == "geojson":
+        return json.dumps(to_geojson(polygon, route)) + "\n"
+    if fmt == "csv":
+        return to_csv(route)
+    if fmt == "wkt":
+        return route_to_wkt(route) + "\n"
+    frame_id = DEFAULT_FRAME_ID if args.frame_id is None else args.frame_id
+    return json.dumps(_json_numbers(to_ros_path(route, frame_id))) + "\n"
 
 
 def _coverage_json(c: Coverage) -> Dict[str, Any]:
@@ -214,45 +496,221 @@ def _coverage_json(c: Coverage) -> Dict[str, Any]:
             for p in c.uncovered
         ],
         "witness": None if c.witness is None else [_exact_number(v) for v in c.witness],
+        **({} if c.clearance is None else {
+            "clearance": _number(c.clearance), "keeps_clearance": c.keeps_clearance,
+            "clearance_violation": c.clearance_violation}),
     }
 
 
 def _coverage_summary(c: Coverage) -> str:
     if c.covers:
-        return f"the route covers the polygon ({c.visibility} visibility)"
-    x, y = c.witness if c.witness is not None else (Fraction(0), Fraction(0))
-    return (
-        f"the route does NOT cover the polygon ({c.visibility} visibility): "
-        f"{len(c.uncovered)} uncovered piece(s), area {c.uncovered_area}, "
-        f"e.g. the point ({x}, {y}) is unseen"
+        text = f"the route covers the polygon ({c.visibility} visibility)"
+    else:
+        x, y = c.witness if c.witness is not None else (0, 0)
+        text = (
+            f"the route does NOT cover the polygon ({c.visibility} visibility): "
+            f"{_count(len(c.uncovered), 'uncovered piece')}, area {c.uncovered_area}, "
+            f"e.g. the point ({x}, {y}) is unseen"
+        )
+    if c.clearance is None:
+        return text
+    r = _number(c.clearance)
+    if c.keeps_clearance:
+        return text + f"\nthe robot's square of half-width {r} stays inside the polygon"
+    return text + (f"\nthe robot's square of half-width {r} leaves the polygon on the segment "
+                   f"from route point {c.clearance_violation}")
+
+
+def _render_coverage(fmt: str, polygon: Any, route: Any, c: Coverage) -> str:
+    if fmt == "text":
+        return _coverage_summary(c) + "\n"
+    if fmt == "json":
+        return json.dumps(_coverage_json(c)) + "\n"
+    return json.dumps(to_geojson(polygon, route, c)) + "\n"
+
+
+# ---------------------------------------------------------------------------------------------
+# The commands
+# ---------------------------------------------------------------------------------------------
+
+
+def _solve_file(path: str, args: argparse.Namespace) -> Tuple[Any, Route]:
+    polygon = _load_polygon(path, args)
+    start = args.start
+    turned = isinstance(polygon, GridPolygon) and polygon.angle != 0
+    if turned and start is not None:
+        start = tuple(polygon.from_map_frame([start])[0])  # into the planning frame
+    route = solve(
+        polygon, visibility=args.visibility, algorithm=args.algorithm, start=start,
+        orientation=args.orientation, max_steps=args.max_steps, time_limit=args.time_limit,
+        clearance=args.clearance, unseen=args.unseen,
     )
+    if turned:  # printed in the map's frame: rotated, so no longer exact doubles of the plan
+        points = polygon.to_map_frame(route.points)
+        points.setflags(write=False)
+        route = dataclasses.replace(route, points=points)
+        polygon = {"type": "Polygon", "coordinates": [
+            polygon.to_map_frame(np.asarray(ring)).tolist()
+            for ring in polygon.__geo_interface__["coordinates"]]}
+    return polygon, route
 
 
-def _run_verify(args: argparse.Namespace) -> None:
+def _run_solve(args: argparse.Namespace) -> int:
+    fmt = _output_format(args)
+    if args.frame_id is not None and fmt != "ros-path":
+        raise _InputError(f"--frame-id sets the frame of --format ros-path, not of {fmt}")
+    if len(args.file) > 1 or args.out is not None:
+        return _run_batch(args, fmt)
+    polygon, route = _solve_file(args.file[0], args)
+    if args.svg is not None:  # before stdout: a failure here leaves stdout empty
+        _write_file(Path(args.svg), to_svg(polygon, route))
+    sys.stdout.write(_render_route(fmt, polygon, route, args))
+    return 0
+
+
+def _run_verify(args: argparse.Namespace) -> int:
+    fmt = _output_format(args)
     if args.polygon_file == "-" and args.route_file == "-":
         raise _InputError("only one of POLYGON_FILE and ROUTE_FILE can be '-' (stdin)")
-    polygon = _read_object(args.polygon_file, "'vertices'", args.max_input_mb)
-    route = _read_object(args.route_file, "'route'", args.max_input_mb)
-    coverage = verify(polygon, route, visibility=args.visibility)
-    print(json.dumps(_coverage_json(coverage)) if args.json else _coverage_summary(coverage))
+    polygon = _load_polygon(args.polygon_file, args)
+    if isinstance(polygon, GridPolygon) and polygon.angle != 0:
+        raise _InputError(f"{args.polygon_file}: the map's frame is turned by {polygon.angle} "
+                          "degrees (origin yaw); verify checks routes in the planning frame "
+                          "only, in Python: orthowatch.verify(read_map(...), route)")
+    route = _load_route(args.route_file, args)
+    coverage = verify(polygon, route, visibility=args.visibility, clearance=args.clearance)
+    if args.svg is not None:
+        _write_file(Path(args.svg), to_svg(polygon, route, coverage))
+    sys.stdout.write(_render_coverage(fmt, polygon, route, coverage))
+    ok = coverage.covers and coverage.keeps_clearance is not False
+    return EXIT_NOT_COVERED if args.check and not ok else 0
 
 
-def _run_solvers(args: argparse.Namespace) -> None:
+def _run_solvers(args: argparse.Namespace) -> int:
     print(solver_table_markdown() if args.markdown else solver_table_text())
+    return 0
 
 
-_COMMANDS = {"solve": _run_solve, "verify": _run_verify, "solvers": _run_solvers}
+# ---------------------------------------------------------------------------------------------
+# Batches
+# ---------------------------------------------------------------------------------------------
+
+
+class _Progress:
+    """A progress bar redrawn in place on a terminal; does nothing on anything else."""
+
+    _WIDTH = 24
+
+    def __init__(self, total: int, stream: TextIO) -> None:
+        self.total, self.stream = total, stream
+        self.active = stream.isatty()
+
+    def show(self, done: int, name: str) -> None:
+        if self.active:
+            filled = self._WIDTH * done // max(self.total, 1)
+            bar = "#" * filled + "." * (self._WIDTH - filled)
+            self._write(f"\r\033[K[{bar}] {done}/{self.total} {name[-40:]}")
+
+    def clear(self) -> None:
+        if self.active:
+            self._write("\r\033[K")  # so that a line printed on the same terminal starts clean
+
+    def finish(self, failed: int) -> None:
+        if self.active:
+            self._write(f"\r\033[K{_count(self.total, 'file')}: {self.total - failed} solved, "
+                        f"{failed} failed\n")
+
+    def _write(self, text: str) -> None:
+        self.stream.write(text)
+        self.stream.flush()
+
+
+def _output_paths(files: Sequence[str], out: Optional[str], fmt: str) -> List[Optional[Path]]:
+    """Each input's result file (None without --out), refusing two inputs that would write the
+    same file and a result that would overwrite its input."""
+    if out is None:
+        if fmt != "json" and fmt != "text":
+            raise _InputError(f"--format {fmt} in a batch chooses the result files' format: "
+                              "give --out DIR")
+        return [None] * len(files)
+    folder = Path(out)
+    paths = [folder / (Path(f).stem + _EXTENSIONS[fmt]) for f in files]
+    seen: Dict[Path, str] = {}
+    for f, p in zip(files, paths):
+        key = Path(os.path.abspath(p))
+        if key in seen:
+            raise _InputError(f"{seen[key]} and {f} would both write {p}: rename one")
+        if key == Path(os.path.abspath(f)):
+            raise _InputError(f"the result of {f} would overwrite it: choose another --out")
+        seen[key] = f
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise _InputError(f"cannot create the output directory {out}: "
+                          f"{exc.strerror or exc}") from None
+    return list(paths)
+
+
+def _one_line(exc: BaseException) -> str:
+    return str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+
+
+def _batch_line(path: str, output: Optional[Path], fmt: str,
+                args: argparse.Namespace) -> Dict[str, Any]:
+    """One file of a batch: its JSON line, with "error" when it failed."""
+    try:
+        polygon, route = _solve_file(path, args)
+        if output is not None:
+            _write_file(output, _render_route(fmt, polygon, route, args))
+    except (_InputError, OrthowatchError) as exc:
+        return {"file": path, "error": _one_line(exc)}
+    line: Dict[str, Any] = {"file": path}
+    if output is not None:
+        line["output"] = str(output)
+    line.update(_route_json(route))
+    return line
+
+
+def _run_batch(args: argparse.Namespace, fmt: str) -> int:
+    if args.svg is not None:
+        raise _InputError("--svg draws one plan: give one FILE and no --out")
+    if "-" in args.file:
+        raise _InputError("'-' (stdin) cannot be part of a batch: name the files")
+    outputs = _output_paths(args.file, args.out, fmt)
+    progress = _Progress(len(args.file), sys.stderr)
+    failed = 0
+    try:
+        for i, (path, output) in enumerate(zip(args.file, outputs)):
+            progress.show(i, path)
+            line = _batch_line(path, output, fmt, args)
+            failed += "error" in line
+            progress.clear()
+            sys.stdout.write(json.dumps(line) + "\n")
+            sys.stdout.flush()  # a line per file as it is done, for whoever reads the pipe
+    except BaseException:
+        progress.clear()
+        raise
+    progress.finish(failed)
+    return EXIT_BAD_INPUT if failed else 0
+
+
+# ---------------------------------------------------------------------------------------------
+# main
+# ---------------------------------------------------------------------------------------------
+
+
+_COMMANDS: Dict[str, Callable[[argparse.Namespace], int]] = {
+    "solve": _run_solve, "verify": _run_verify, "solvers": _run_solvers}
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
     parser = _build_parser()
     try:
-        args = parser.parse_args(list(argv) if argv is not None else None)
-        _COMMANDS[args.command](args)
+        args = _parse(parser, argv)
+        status = _COMMANDS[args.command](args)
         sys.stdout.flush()
     except (_InputError, OrthowatchError) as exc:
-        message = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-        print(f"orthowatch: error: {message}", file=sys.stderr)
+        print(f"orthowatch: error: {_one_line(exc)}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except KeyboardInterrupt:
         print("orthowatch: interrupted", file=sys.stderr)
@@ -262,7 +720,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         print(f"orthowatch: error: cannot write the output: {exc.strerror or exc}",
               file=sys.stderr)
         return EXIT_BAD_INPUT
-    return 0
+    return status
 
 
 def _silence_stdout() -> None:

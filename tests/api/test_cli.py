@@ -162,8 +162,8 @@ def test_human_summary(tmp_path):
     assert proc.returncode == 0 and proc.stderr == ""
     text = proc.stdout
     assert "paper algorithm" in text
-    assert "bends" in text and "length" in text
-    assert "1 bends" in text and "length 3" in text
+    assert "bend" in text and "length" in text
+    assert "1 bend (" in text and "1 bends" not in text and "length 3" in text
     assert "(0, 0) -> (0, 1) -> (2, 1)" in text
     with pytest.raises(json.JSONDecodeError):
         json.loads(text)

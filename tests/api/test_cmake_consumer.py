@@ -1,9 +1,12 @@
 """The installed CMake package: find_package(orthowatch 0.1) works from a fresh prefix, the
-exported target orthowatch::orthowatch carries the headers, and the version file rejects
-incompatible requests.
+exported target orthowatch::orthowatch carries the headers, the version file rejects
+incompatible requests, CGAL is looked up only for the verify component, and the licence texts
+are installed (share/doc/orthowatch, CMAKE_INSTALL_DOCDIR).
 
 The top-level project is configured and installed into a temporary prefix (with the C++ unit
-tests off), then tests/api/cmake_consumer is configured against that prefix only, built, and run.
+tests off), once with CGAL and once without (ORTHOWATCH_WITH_CGAL=OFF), then
+tests/api/cmake_consumer and cmake_consumer_verify are configured against a prefix only, built,
+and run; small projects probe find_package's components.
 """
 
 from __future__ import annotations
@@ -66,6 +69,27 @@ def prefix(tmp_path_factory) -> Path:
     return prefix
 
 
+@pytest.fixture(scope="module")
+def mit_prefix(tmp_path_factory) -> Path:
+    """An install configured with ORTHOWATCH_WITH_CGAL=OFF, on a machine where CGAL cannot be
+    found: it needs none."""
+    tmp = tmp_path_factory.mktemp("cmake_install_mit")
+    build, prefix = tmp / "build", tmp / "prefix"
+    _check(["cmake", "-S", REPO, "-B", build, "-DORTHOWATCH_BUILD_TESTS=OFF",
+            "-DORTHOWATCH_WITH_CGAL=OFF", "-DCMAKE_DISABLE_FIND_PACKAGE_CGAL=ON",
+            f"-DCMAKE_INSTALL_PREFIX={prefix}"])
+    _check(["cmake", "--install", build])
+    return prefix
+
+
+LICENCE_DIR = Path("share") / "doc" / "orthowatch"  # CMAKE_INSTALL_DOCDIR's default
+
+
+def _installed_licences(prefix: Path) -> list:
+    folder = prefix / LICENCE_DIR
+    return sorted(str(p.relative_to(folder)) for p in folder.rglob("*") if p.is_file())
+
+
 def test_install_layout(prefix):
     include = prefix / "include" / "orthowatch"
     assert (include / "orthowatch.hpp").is_file()
@@ -82,16 +106,23 @@ def test_install_layout(prefix):
     assert f'PACKAGE_VERSION "{PROJECT_VERSION}"' in version_file
 
 
-def test_the_gpl_verifier_installs_only_with_cgal(prefix, tmp_path):
-    """The default install carries verify.hpp (GPL); an MIT-only install carries no GPL file."""
+def test_the_licence_texts_are_installed(prefix):
+    """LICENSE and both texts of LICENSES/, byte for byte, under share/doc/orthowatch."""
+    assert _installed_licences(prefix) == [
+        "LICENSE", "LICENSES/GPL-3.0-or-later.txt", "LICENSES/MIT.txt"]
+    for name in _installed_licences(prefix):
+        assert (prefix / LICENCE_DIR / name).read_bytes() == (REPO / name).read_bytes(), name
+
+
+def test_the_gpl_verifier_installs_only_with_cgal(prefix, mit_prefix):
+    """The default install carries verify.hpp (GPL); an MIT-only install carries no GPL file,
+    neither a header nor the GPL text, nor the verify targets."""
     assert (prefix / "include" / "orthowatch" / "verify.hpp").is_file()
-    build, mit_only = tmp_path / "build", tmp_path / "prefix"
-    _check(["cmake", "-S", REPO, "-B", build, "-DORTHOWATCH_BUILD_TESTS=OFF",
-            "-DORTHOWATCH_WITH_CGAL=OFF", f"-DCMAKE_INSTALL_PREFIX={mit_only}"])
-    _check(["cmake", "--install", build])
-    headers = sorted((mit_only / "include").rglob("*.hpp"))
+    headers = sorted((mit_prefix / "include").rglob("*.hpp"))
     assert len(headers) > 30 and not [h for h in headers if h.name == "verify.hpp"]
     assert all(h.read_text().startswith("// SPDX-License-Identifier: MIT") for h in headers)
+    assert _installed_licences(mit_prefix) == ["LICENSE", "LICENSES/MIT.txt"]
+    assert not list(mit_prefix.rglob("orthowatchVerifyTargets*.cmake"))
 
 
 def test_consumer_builds_and_runs(prefix, tmp_path):
@@ -108,6 +139,10 @@ def test_consumer_builds_and_runs(prefix, tmp_path):
     text = main_cmd.get("command") or " ".join(main_cmd["arguments"])
     assert str(prefix / "include") in text
     assert str(REPO / "cpp" / "include") not in text
+
+    # find_package(orthowatch) without components never looked for CGAL (a lookup, found or
+    # not, leaves CGAL_DIR in the cache; see test_find_package_components for the converse).
+    assert "CGAL_DIR" not in (build / "CMakeCache.txt").read_text()
 
     exe = build / "consumer"
     assert exe.is_file()
@@ -157,3 +192,67 @@ def test_verify_consumer_builds_and_runs(prefix, tmp_path):
     exe = next(p for p in build.rglob("verify_consumer") if p.is_file())
     run = _check([exe])
     assert "route covers: 1, point covers: 0" in run.stdout
+
+
+PROBE = """cmake_minimum_required(VERSION 3.15)
+project(orthowatch_probe LANGUAGES {languages})
+find_package(orthowatch 0.1 {arguments})
+message(STATUS "probe: found=[${{orthowatch_FOUND}}] verify=[${{orthowatch_verify_FOUND}}]")
+foreach(target orthowatch::orthowatch orthowatch::verify)
+  if(TARGET ${{target}})
+    message(STATUS "probe: target ${{target}}")
+  endif()
+endforeach()
+"""
+
+CORE, VERIFY = "probe: target orthowatch::orthowatch", "probe: target orthowatch::verify"
+
+# case: (which install, find_package's arguments, CGAL findable, configures, what the output
+# says, what it must not say)
+COMPONENT_CASES = {
+    "plain": ("full", "REQUIRED", True, True, [CORE, "verify=[]"], [VERIFY]),
+    "verify": ("full", "REQUIRED COMPONENTS verify", True, True,
+               ["found=[1]", "verify=[TRUE]", CORE, VERIFY], []),
+    "verify_without_cgal": ("full", "REQUIRED COMPONENTS verify", False, False,
+                            ["component 'verify' needs CGAL, which was not found",
+                             "libcgal-dev", "CGAL_DIR"], []),
+    "verify_not_installed": ("mit", "REQUIRED COMPONENTS verify", True, False,
+                             ["component 'verify' is not installed",
+                              "installed without CGAL (ORTHOWATCH_WITH_CGAL=OFF)"], []),
+    "optional_verify_not_installed": (
+        "mit", "REQUIRED OPTIONAL_COMPONENTS verify", True, True,
+        ["found=[1]", "verify=[FALSE]", CORE,
+         "orthowatch: optional component 'verify' is not installed"], [VERIFY]),
+    "mit_install_without_cgal": ("mit", "REQUIRED", False, True, [CORE], [VERIFY]),
+    "unknown_component": ("full", "REQUIRED COMPONENTS bogus", True, False,
+                          ["unknown component 'bogus' (orthowatch has one component: verify)"],
+                          []),
+}
+
+
+@pytest.mark.parametrize("case", sorted(COMPONENT_CASES))
+def test_find_package_components(prefix, mit_prefix, tmp_path, case):
+    """CGAL is looked up only for COMPONENTS verify; a requested component that cannot be given
+    makes a REQUIRED find_package fail with a message that says why."""
+    which, arguments, cgal, configures, says, never = COMPONENT_CASES[case]
+    source = tmp_path / "probe"
+    source.mkdir()
+    # CGAL's own package wants a C++ compiler; the other cases skip its detection (faster).
+    languages = "CXX" if which == "full" and "COMPONENTS verify" in arguments else "NONE"
+    (source / "CMakeLists.txt").write_text(PROBE.format(arguments=arguments, languages=languages))
+    build = tmp_path / "build"
+    proc = _run(["cmake", "-S", source, "-B", build,
+                 f"-DCMAKE_PREFIX_PATH={prefix if which == 'full' else mit_prefix}",
+                 "-DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF",
+                 "-DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF",
+                 *([] if cgal else ["-DCMAKE_DISABLE_FIND_PACKAGE_CGAL=ON"])])
+    out = proc.stdout + proc.stderr
+    assert (proc.returncode == 0) == configures, out
+    flat = " ".join(out.split())  # CMake wraps long messages
+    assert [text for text in says if text not in flat] == [], out
+    assert [text for text in never if text in flat] == [], out
+    if configures:
+        # A CGAL lookup, found or not, leaves CGAL_DIR in the cache: only COMPONENTS verify
+        # looks (the plain cases' missing CGAL_DIR is the point; "verify" is the control).
+        looked = "CGAL_DIR" in (build / "CMakeCache.txt").read_text()
+        assert looked == (case == "verify"), case

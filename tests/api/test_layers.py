@@ -1,7 +1,7 @@
 """The C++ house: folders are layers, and includes only go down them.
 
-core < options < decompose < coverage < bounds < paper < heuristic < optimal < solvers <
-orthowatch.hpp, with each folder's detail/ on its folder's layer; verify.hpp (GPL, its own
+core < region < maps < options < decompose < coverage < bounds < paper < heuristic < optimal <
+solvers < clearance < orthowatch.hpp, with each folder's detail/ on its folder's layer; verify.hpp (GPL, its own
 include root) sits on top and is not in the MIT root. Every MIT header says so in its first
 line.
 """
@@ -14,8 +14,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 MIT_ROOT = ROOT / "cpp" / "include"
 GPL_ROOT = ROOT / "cpp" / "verify" / "include"
-LAYERS = ["core", "options.hpp", "decompose", "coverage", "bounds", "paper", "heuristic",
-          "optimal", "solvers", "orthowatch.hpp", "verify.hpp"]
+LAYERS = ["core", "region", "maps", "options.hpp", "decompose", "coverage", "bounds", "paper",
+          "heuristic", "optimal", "solvers", "clearance", "orthowatch.hpp", "verify.hpp"]
 GENERATED = {"orthowatch/version.hpp": "core"}  # made by CMake from cmake/version.hpp.in
 INCLUDE = re.compile(r'^#include ([<"])([^>"]+)[>"]', re.M)
 

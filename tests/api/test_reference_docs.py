@@ -14,7 +14,9 @@ from orthowatch import _docs
 
 ROOT = Path(__file__).resolve().parents[2]
 PUBLIC_MODULES = ["orthowatch", "orthowatch._api", "orthowatch._verify_api",
-                  "orthowatch._decompose", "orthowatch._generate"]
+                  "orthowatch._decompose", "orthowatch._generate", "orthowatch._grid",
+                  "orthowatch._map_files", "orthowatch._formats", "orthowatch._svg",
+                  "orthowatch._plot", "orthowatch._covers"]
 
 
 @pytest.mark.parametrize("page", sorted(_docs.PAGES))

@@ -117,6 +117,31 @@ class invalid_route_error : public error {
   std::size_t index_;
 };
 
+// A robot of the requested clearance cannot do the job: it fits nowhere in P, part of P is
+// seen from nowhere it can go, or part of P stays unseen from the route planned for it
+// (clearance/clearance_route.hpp). `witness` is a point
+// of P left unseen (none when the robot fits nowhere); `pieces` the number of pieces its free
+// space falls into.
+class clearance_error : public error {
+ public:
+  enum class reason { does_not_fit, unseeable, part_unseen };
+  clearance_error(reason why, const std::string& what, std::size_t pieces = 0,
+                  bool has_witness = false, double witness_x = 0, double witness_y = 0)
+      : error(what), why_(why), pieces_(pieces), has_witness_(has_witness),
+        witness_x_(witness_x), witness_y_(witness_y) {}
+  reason why() const noexcept { return why_; }
+  std::size_t pieces() const noexcept { return pieces_; }
+  bool has_witness() const noexcept { return has_witness_; }
+  double witness_x() const noexcept { return witness_x_; }
+  double witness_y() const noexcept { return witness_y_; }
+
+ private:
+  reason why_;
+  std::size_t pieces_;
+  bool has_witness_;
+  double witness_x_, witness_y_;
+};
+
 // An option that does not name a known visibility model or algorithm.
 class invalid_argument_error : public error {
  public:

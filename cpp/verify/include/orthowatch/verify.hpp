@@ -302,6 +302,46 @@ inline coverage verify(const polygon& p, const std::vector<point>& route, visibi
   return out;
 }
 
+namespace detail {
+
+// Does the closed axis-parallel edge from a to b meet the open box (x0, x1) x (y0, y1)?
+inline bool edge_meets_open_box(point a, point b, const cgal::number& x0, const cgal::number& x1,
+                                const cgal::number& y0, const cgal::number& y1) {
+  const double lo_x = std::min(a.x, b.x), hi_x = std::max(a.x, b.x);
+  const double lo_y = std::min(a.y, b.y), hi_y = std::max(a.y, b.y);
+  return x0 < hi_x && lo_x < x1 && y0 < hi_y && lo_y < y1;
+}
+
+}  // namespace detail
+
+// Clearance, checked exactly and without the solver's erosion: the first route point i such
+// that the square [-r, r]^2 swept along the segment from point i to point i + 1 (or around the
+// point, for a one-point route) leaves P, or nothing when the whole footprint stays in P.
+// The route must be a route in P (verify checks that). The swept square is the closed box
+// [min x - r, max x + r] x [min y - r, max y + r]; since its centre line lies in P and the box's
+// interior is connected, the box lies in P iff no edge of P meets its interior. The box's sides
+// are exact (CGAL's exact numbers), compared with the edges' input coordinates.
+inline std::optional<std::size_t> first_clearance_violation(const polygon& p,
+                                                            const std::vector<point>& route,
+                                                            double r) {
+  const std::size_t segments = route.size() > 1 ? route.size() - 1 : route.size();
+  for (std::size_t i = 0; i < segments; ++i) {
+    detail::poll_interrupt(p.vertex_count());
+    const point a = route[i], b = route.size() > 1 ? route[i + 1] : route[i];
+    const cgal::number x0 = cgal::number(std::min(a.x, b.x)) - r;
+    const cgal::number x1 = cgal::number(std::max(a.x, b.x)) + r;
+    const cgal::number y0 = cgal::number(std::min(a.y, b.y)) - r;
+    const cgal::number y1 = cgal::number(std::max(a.y, b.y)) + r;
+    for (std::size_t k = 0; k < p.ring_count(); ++k) {
+      const ring& ring_k = p.ring_at(k);
+      for (std::size_t j = 0; j < ring_k.size(); ++j)
+        if (detail::edge_meets_open_box(ring_k[j], ring_k.at_cyclic(j + 1), x0, x1, y0, y1))
+          return i;
+    }
+  }
+  return std::nullopt;
+}
+
 // Validates any orthogonal polygon (not only x-monotone; holes allowed) as orthowatch does:
 // normalisation of every ring, then the O(n log n) sweep for contacts and the holes' places.
 inline polygon valid_polygon(const polygon_view& v) {

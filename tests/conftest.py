@@ -1,7 +1,8 @@
 """Every route the test suite produces is verified exactly.
 
 An autouse fixture wraps ``orthowatch.solve``: each route it returns during a test is checked with
-``orthowatch.verify`` (CGAL, exact) before the test sees it, for polygons up to
+``orthowatch.verify`` (CGAL, exact) before the test sees it (with a clearance, its footprint too,
+and a route that reports unseen parts must leave exactly those unseen), for polygons up to
 VERIFY_LIMIT vertices (larger ones, used only by the reference comparisons, would make the suite
 slow; their routes equal the reference's, which is checked on the small ones). A route that does
 not cover fails the test that produced it.
@@ -41,11 +42,16 @@ def verify_every_route(monkeypatch):
         rings = orthowatch.as_rings(polygon)
         if sum(map(len, rings)) <= VERIFY_LIMIT:
             coverage = orthowatch.verify({"vertices": rings[0], "holes": rings[1:]}, route,
-                                         visibility=route.visibility)
-            assert coverage.covers, (
-                f"solve returned a route that does not cover: witness {coverage.witness}, "
-                f"options {options}"
+                                         visibility=route.visibility,
+                                         clearance=route.clearance)
+            # a clearance route may leave P partly unseen only when it says so (Route.unseen)
+            assert coverage.covers != bool(route.unseen), (
+                f"solve returned a route that does not cover (or says it does not and does): "
+                f"witness {coverage.witness}, options {options}"
             )
+            assert coverage.keeps_clearance is not False, (
+                f"solve returned a route whose footprint leaves P at point "
+                f"{coverage.clearance_violation}, options {options}")
         return route
 
     monkeypatch.setattr(orthowatch, "solve", solve_and_verify)

@@ -45,6 +45,11 @@ unknown all round) into a polygon with ``orthowatch.from_occupancy_grid`` and pr
 the mask), one ``np.sum`` pass over the same grid and the ratio of the two, the polygon's vertices
 (all rings) and holes, the free pieces and the cells dropped at corner contacts.
 
+``python -m orthowatch.bench --clearance [--count C]`` solves C generated 1,600-vertex office
+plans (with 0 and 50 holes) for a robot of half-width 0.25 and 0.45 under both models and
+verifies each route with its clearance (target, issue 22: solve + verify <= 2 s), printing the
+bends, the unseen rectangles reported, both times and the solve's ratio to one np.sum pass.
+
 ``python -m orthowatch.bench --verify`` prints instead, for n = 10^2 ... 10^5, the time of
 ``orthowatch.verify`` (exact, CGAL) on the paper's route under both models (target: <= 2 s at
 10^4 vertices, near-linear growth), with the route's size and time per vertex.
@@ -180,6 +185,35 @@ def grid_table(sizes: List[int], repeat: int) -> None:
         print(f"{n:>6d} {seconds * 1e3:>9.3f} {core * 1e3:>9.3f} {numpy_sum * 1e3:>8.3f} "
               f"{seconds / numpy_sum:>7.1f} {vertices:>9d} {len(result.holes):>6d} "
               f"{result.pieces:>7d} {result.dropped_cells:>8d}", flush=True)
+
+
+def clearance_table(seeds: int) -> None:
+    """solve(..., clearance=r) and verify(..., clearance=r) on generated 1,600-vertex office
+    plans (issue 22's target: both together within 2 s), against one np.sum pass."""
+    from . import solve, verify
+    from ._generate import generate
+
+    print("orthowatch.bench --clearance: 1,600-vertex office plans (generate(kind='office')), "
+          "unseen='report'; one run each; ratio = solve / one np.sum pass over the vertices")
+    print(f"{'seed':>4} {'holes':>5} {'r':>5} {'model':>5} {'bends':>6} {'unseen':>6} "
+          f"{'solve ms':>9} {'verify ms':>10} {'ratio':>8} {'covers':>6} {'clear':>6}")
+    for seed in range(seeds):
+        for holes in (0, 50):
+            plan = generate(1600, kind="office", seed=seed, holes=holes)
+            rings = [plan] if holes == 0 else [plan["vertices"], *plan["holes"]]
+            flat = np.concatenate([np.asarray(r, dtype=np.float64) for r in rings])
+            numpy_sum = _best_of(21, lambda: np.sum(flat))
+            for r in (0.25, 0.45):
+                for model in ("rect", "axis"):
+                    t0 = time.perf_counter()
+                    route = solve(plan, visibility=model, clearance=r, unseen="report")
+                    t1 = time.perf_counter()
+                    c = verify(plan, route, visibility=model, clearance=r)
+                    t2 = time.perf_counter()
+                    print(f"{seed:>4d} {holes:>5d} {r:>5} {model:>5} {route.bends:>6d} "
+                          f"{len(route.unseen):>6d} {(t1 - t0) * 1e3:>9.1f} "
+                          f"{(t2 - t1) * 1e3:>10.1f} {(t1 - t0) / numpy_sum:>8.0f} "
+                          f"{str(c.covers):>6} {str(c.keeps_clearance):>6}", flush=True)
 
 
 VERIFY_SIZES = [10**2, 10**3, 10**4, 10**5]
@@ -473,6 +507,9 @@ def main(argv: List[str] | None = None) -> int:
                         help="office plans with holes against hole-free ones of the same size")
     parser.add_argument("--grid", action="store_true",
                         help="occupancy grids of a generated building to polygons")
+    parser.add_argument("--clearance", action="store_true",
+                        help="benchmark solve and verify with a clearance on office plans "
+                        "(--count: plans, default 5)")
     parser.add_argument("--one", type=int, help=argparse.SUPPRESS)  # child process mode
     args = parser.parse_args(argv)
     if args.plans:
@@ -488,6 +525,9 @@ def main(argv: List[str] | None = None) -> int:
         return 0
     if args.grid:
         grid_table(args.sizes or GRID_SIZES, args.repeat)
+        return 0
+    if args.clearance:
+        clearance_table(args.count if args.count != 100 else 5)
         return 0
     if args.verify:
         verify_table(args.sizes or VERIFY_SIZES)

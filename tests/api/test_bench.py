@@ -60,3 +60,15 @@ def test_bench_optimal_counts_add_up():
             assert float(row[10]) > 0 and float(row[11]) > 0  # optimal ms, ns/vertex
             assert float(row[-1]) > 0  # the optimum's time over one np.sum pass
     assert all(float(row[13]) > 0 for row in rect_rows)  # optimal from the wall, ms
+
+
+def test_bench_clearance_verifies_every_route():
+    out = subprocess.run(
+        [sys.executable, "-m", "orthowatch.bench", "--clearance", "--count", "1"],
+        check=True, capture_output=True, text=True,
+    ).stdout.splitlines()
+    rows = [line.split() for line in out[2:]]
+    assert len(rows) == 2 * 2 * 2  # holes 0/50, r 0.25/0.45, rect/axis
+    for row in rows:
+        assert row[-1] == "True"  # the footprint stays inside
+        assert (row[-2] == "True") == (row[5] == "0")  # covers iff nothing was reported unseen

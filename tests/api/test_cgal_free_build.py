@@ -224,8 +224,12 @@ def _compiled_sources(build: Path) -> list:
 
 
 def _repository_sources(cgal_free) -> list:
+    """The compiled files that are orthowatch's own: the repository's (not a virtual
+    environment's or a build folder's inside it) and the generated ones of the build."""
+    foreign = [REPO / ".venv", REPO / "build"]
     return [s for s in _compiled_sources(cgal_free.build)
-            if s.is_relative_to(REPO) or s.is_relative_to(cgal_free.build.resolve())]
+            if (s.is_relative_to(REPO) and not any(s.is_relative_to(f) for f in foreign))
+            or s.is_relative_to(cgal_free.build.resolve())]
 
 
 def test_the_cgal_free_build_reads_no_cgal_header(cgal_free):
@@ -236,9 +240,7 @@ def test_the_cgal_free_build_reads_no_cgal_header(cgal_free):
     assert not [s for s in sources if s.is_relative_to(REPO / "cpp" / "verify")]
 
 
-# LICENSE puts bindings/ under MIT (the issue's decision: the CGAL-free package is MIT), but the
-# files' own SPDX lines still say GPL-3.0-or-later. Strict: once they say MIT, this XPASSes and
-# fails, and the mark goes.
+# LICENSE puts bindings/ under MIT (the issue's decision: the CGAL-free package is MIT).
 def test_the_cgal_free_build_is_compiled_from_mit_files_only(cgal_free):
     """LICENSE's claim that this build is MIT: every file of the repository (and the generated
     version.hpp) that the compiler read for its extensions says MIT in its SPDX line."""

@@ -17,7 +17,7 @@ import pytest
 from PIL import Image  # the maps extra: installed for the tests, never skipped
 
 import orthowatch
-from orthowatch import _map_files
+from orthowatch import _map_align, _map_image, _map_yaml
 from tests.support import maps
 
 RES = 0.1
@@ -85,11 +85,11 @@ def test_yaml_forms(tmp_path, form):
         path.write_bytes(text.encode("utf-8"))
         with pytest.raises(orthowatch.InvalidArgumentError,
                            match=r"line 5: occupied_thresh must be a number, got the string"):
-            _map_files.read_map_yaml(path)
+            _map_yaml.read_map_yaml(path)
         text = text.replace("'0.65'", "0.65")
     path.write_bytes(text.encode("utf-8"))
-    meta = _map_files.read_map_yaml(path)
-    assert meta == _map_files.MapYaml(image=tmp_path / "map.pgm", resolution=0.1,
+    meta = _map_yaml.read_map_yaml(path)
+    assert meta == _map_yaml.MapYaml(image=tmp_path / "map.pgm", resolution=0.1,
                                       origin=(-2.0, -3.0, 0.0), negate=False,
                                       occupied_thresh=0.65, free_thresh=0.196, mode="trinary")
 
@@ -98,12 +98,12 @@ def test_yaml_values(tmp_path):
     (tmp_path / "sub").mkdir()
     text = ("image: 'sub/my map.pgm'\nresolution: 2\norigin: [1, 2, 0.5]\nnegate: 1\n"
             "occupied_thresh: 1\nfree_thresh: 0\nmode: scale\n")
-    meta = _map_files.read_map_yaml(_write(tmp_path, text))
+    meta = _map_yaml.read_map_yaml(_write(tmp_path, text))
     assert meta.image == tmp_path / "sub" / "my map.pgm" and meta.resolution == 2.0
     assert meta.origin == (1.0, 2.0, 0.5) and meta.negate is True and meta.mode == "scale"
     assert (meta.occupied_thresh, meta.free_thresh) == (1.0, 0.0)
     absolute = tmp_path / "elsewhere.pgm"
-    meta = _map_files.read_map_yaml(_write(tmp_path, MAP_YAML.replace("map.pgm", str(absolute))))
+    meta = _map_yaml.read_map_yaml(_write(tmp_path, MAP_YAML.replace("map.pgm", str(absolute))))
     assert meta.image == absolute
 
 
@@ -189,7 +189,7 @@ def _noisy_grid():
 def test_every_image_form_reads_the_same_cells(tmp_path, image):
     grid = _noisy_grid()
     path = maps.write_map(tmp_path, grid, RES, ORIGIN, image=image)
-    free, meta = _map_files.read_free_cells(path)
+    free, meta = _map_image.read_free_cells(path)
     np.testing.assert_array_equal(free, grid == maps.FREE)
     assert meta.image.suffix == (".png" if image == "png" else ".pgm")
 
@@ -197,11 +197,11 @@ def test_every_image_form_reads_the_same_cells(tmp_path, image):
 def test_pgm_header_comments_and_small_maxval(tmp_path):
     pixels = maps.image_of(_room_grid())
     data = b"P5\n# CREATOR: GIMP\n8 # width\n6\n# maxval next\n255\n" + pixels.tobytes()
-    free, _ = _map_files.read_free_cells(_write(tmp_path, MAP_YAML, data))
+    free, _ = _map_image.read_free_cells(_write(tmp_path, MAP_YAML, data))
     np.testing.assert_array_equal(free, _room_grid() == maps.FREE)
     # maxval 100: SDL_image (ROS 1) scales v to v * 255 // 100, ImageMagick (nav2) to v / 100.
     small = np.where(pixels == 254, 100, 0).astype(np.uint8)
-    free, _ = _map_files.read_free_cells(_write(tmp_path, MAP_YAML,
+    free, _ = _map_image.read_free_cells(_write(tmp_path, MAP_YAML,
                                                 maps.pgm_bytes(small, maxval=100)))
     np.testing.assert_array_equal(free, _room_grid() == maps.FREE)
 
@@ -260,7 +260,7 @@ def test_without_pillow_a_png_names_the_extra(tmp_path, monkeypatch):
     (tmp_path / "map.png").write_bytes(b"BM not really a bitmap")
     with pytest.raises(orthowatch.MissingDependencyError, match=r"not a PGM image"):
         orthowatch.read_map(path)
-    free, _ = _map_files.read_free_cells(maps.write_map(tmp_path, _room_grid(), RES, ORIGIN))
+    free, _ = _map_image.read_free_cells(maps.write_map(tmp_path, _room_grid(), RES, ORIGIN))
     assert free.sum() == (_room_grid() == maps.FREE).sum()  # PGM needs no Pillow
 
 
@@ -341,7 +341,7 @@ THRESHOLDS = [(0.65, 0.196), (0.5, 0.5), (0.9, 0.1), (1.0, 0.0), (0.65, 0.2)]
 def test_values_match_both_servers_pixel_by_pixel(tmp_path, kind, mode):
     pixels = _pixel_images()[kind]
     Image.fromarray(pixels).save(tmp_path / "map.png")
-    image = _map_files._read_image(tmp_path / "map.png")
+    image = _map_image._read_image(tmp_path / "map.png")
     channels = pixels.reshape(pixels.shape[0], pixels.shape[1], -1)
     if kind == "la":  # gray + alpha reaches both servers as R = G = B = gray, alpha
         channels = channels[:, :, [0, 0, 0, 1]]
@@ -353,10 +353,10 @@ def test_values_match_both_servers_pixel_by_pixel(tmp_path, kind, mode):
         for occ_th, free_th in THRESHOLDS:
             if mode == "raw" and negate:
                 continue
-            meta = _map_files.MapYaml(tmp_path / "map.png", 0.1, (0.0, 0.0, 0.0), negate,
+            meta = _map_yaml.MapYaml(tmp_path / "map.png", 0.1, (0.0, 0.0, 0.0), negate,
                                       occ_th, free_th, mode)
-            ros1 = _map_files._ros1_values(image, meta)
-            nav2 = _map_files._nav2_values(image, meta)
+            ros1 = _map_image._ros1_values(image, meta)
+            nav2 = _map_image._nav2_values(image, meta)
             expected_free = np.zeros(ros1.shape, dtype=bool)
             for (r, c), _ in np.ndenumerate(ros1):
                 px = [int(v) for v in channels[r, c]]
@@ -370,7 +370,7 @@ def test_values_match_both_servers_pixel_by_pixel(tmp_path, kind, mode):
                     expected_free[r, c] = branch == branch2 == FREE_BRANCH
                 rounded_to_free += value2 == 0 and branch2 == "scaled"  # 0, but not free
                 checked += 1
-            free = _map_files._free_pixels(image, meta)[::-1]
+            free = _map_image._free_pixels(image, meta)[::-1]
             np.testing.assert_array_equal(free, expected_free)
     assert checked >= 9 * 11 * len(THRESHOLDS)
     assert rounded_to_free > 0 or mode != "scale" or kind != "gray"
@@ -381,16 +381,16 @@ def test_gray_thresholds_and_negate_exactly(tmp_path):
     and unknown), and p = (255 - v) / 255 against 0.65 and 0.196, negated with negate: 1."""
     gray = np.arange(256, dtype=np.uint8).reshape(16, 16)
     path = _write(tmp_path, MAP_YAML, maps.pgm_bytes(gray))
-    free, _ = _map_files.read_free_cells(path)
+    free, _ = _map_image.read_free_cells(path)
     expected = (255 - gray.astype(float)) / 255.0 < 0.196
     np.testing.assert_array_equal(free[::-1], expected)
     assert free[::-1].ravel().tolist().index(True) == 206  # p(205) = 0.196..., not free
     negated = _write(tmp_path, MAP_YAML.replace("negate: 0", "negate: 1"), maps.pgm_bytes(gray))
-    free, _ = _map_files.read_free_cells(negated)
+    free, _ = _map_image.read_free_cells(negated)
     np.testing.assert_array_equal(free[::-1], gray.astype(float) / 255.0 < 0.196)
     # 16-bit PGM: ROS 1 cannot read it, nav2 reads v / 65535 (ImageMagick quanta)
     wide = (np.arange(256, dtype=np.uint32) * 257).reshape(16, 16)
-    free, _ = _map_files.read_free_cells(_write(tmp_path, MAP_YAML,
+    free, _ = _map_image.read_free_cells(_write(tmp_path, MAP_YAML,
                                                 maps.pgm_bytes(wide, maxval=65535)))
     np.testing.assert_array_equal(free[::-1], expected)
 
@@ -502,10 +502,10 @@ def test_align_keeps_the_axes_when_no_wall_direction_stands_out(tmp_path):
     path = maps.write_map(tmp_path, grid, RES, ORIGIN)
     aligned, plain = orthowatch.read_map(path, align="auto"), orthowatch.read_map(path)
     assert aligned.angle == 0.0 and aligned.vertices.tolist() == plain.vertices.tolist()
-    assert _map_files.dominant_angle(grid == maps.FREE) == 0.0
+    assert _map_align.dominant_angle(grid == maps.FREE) == 0.0
     # with its annex grown into an office wing the direction stands out again
     hall = maps.rasterise(maps.office_with_round_hall(), RES, angle=23)
-    assert abs(_map_files.dominant_angle(hall == maps.FREE) - 23) < ANGLE_TOLERANCE
+    assert abs(_map_align.dominant_angle(hall == maps.FREE) - 23) < ANGLE_TOLERANCE
 
 
 def test_bad_options(tmp_path):

@@ -46,14 +46,13 @@ py::array_t<double> points_array(orthowatch::route&& r) {
                              data, free_when_done);
 }
 
-// (points, bends, length, frame, algorithm, seconds in the C++ core alone, solver, proven
-// optimal).
-py::tuple solve(const vertex_array& vertices, const std::string& visibility,
-                const std::string& algorithm,
-                const std::optional<std::tuple<double, double>>& start,
-                const std::string& orientation, std::optional<std::uint64_t> max_steps,
-                const hole_arrays& holes, std::optional<double> time_limit) {
-  const polygon_copy polygon(vertices, holes);
+using optional_point = std::optional<std::tuple<double, double>>;
+
+// solve's options from the Python arguments; the interrupt hook asks Python for Ctrl-C.
+orthowatch::solve_options options_of(const std::string& visibility, const std::string& algorithm,
+                                     const optional_point& start, const std::string& orientation,
+                                     std::optional<std::uint64_t> max_steps,
+                                     std::optional<double> time_limit) {
   orthowatch::solve_options options;
   options.time_limit = time_limit;
   options.interrupt = orthowatch_bindings::python_signals_hook();
@@ -62,6 +61,19 @@ py::tuple solve(const vertex_array& vertices, const std::string& visibility,
   options.method = orthowatch::parse_algorithm(algorithm);
   if (start) options.start = orthowatch::point{std::get<0>(*start), std::get<1>(*start)};
   if (max_steps) options.max_steps = static_cast<std::size_t>(*max_steps);
+  return options;
+}
+
+// (points, bends, length, frame, algorithm, seconds in the C++ core alone, solver, proven
+// optimal).
+py::tuple solve(const vertex_array& vertices, const std::string& visibility,
+                const std::string& algorithm,
+                const std::optional<std::tuple<double, double>>& start,
+                const std::string& orientation, std::optional<std::uint64_t> max_steps,
+                const hole_arrays& holes, std::optional<double> time_limit) {
+  const polygon_copy polygon(vertices, holes);
+  const orthowatch::solve_options options =
+      options_of(visibility, algorithm, start, orientation, max_steps, time_limit);
   orthowatch::solution found;
   double seconds;
   {
@@ -118,14 +130,8 @@ py::tuple solve_with_clearance(const vertex_array& vertices, const hole_arrays& 
                                std::optional<std::uint64_t> max_steps,
                                std::optional<double> time_limit) {
   const polygon_copy polygon(vertices, holes);
-  orthowatch::solve_options options;
-  options.time_limit = time_limit;
-  options.interrupt = orthowatch_bindings::python_signals_hook();
-  options.frame = orthowatch::parse_orientation(orientation);
-  options.model = orthowatch::parse_visibility(visibility);
-  options.method = orthowatch::parse_algorithm(algorithm);
-  if (start) options.start = orthowatch::point{std::get<0>(*start), std::get<1>(*start)};
-  if (max_steps) options.max_steps = static_cast<std::size_t>(*max_steps);
+  const orthowatch::solve_options options =
+      options_of(visibility, algorithm, start, orientation, max_steps, time_limit);
   orthowatch::clearance_solution found;
   double seconds;
   {

@@ -217,3 +217,30 @@ TEST_CASE("a robot that fits nowhere, and a start where it does not fit, are err
   CHECK_THROWS_AS(orthowatch::solve_with_clearance(view, 0, false, {}),
                   orthowatch::invalid_argument_error);
 }
+
+TEST_CASE("two rooms meeting at a corner of their free space both stay, minus a small corner") {
+  // the robot's free space is [0.5, 3.5]^2 and [3.5, 6.5]^2, touching at (3.5, 3.5)
+  const auto xy = test::flat({{0, 0}, {4, 0}, {4, 3}, {7, 3}, {7, 7}, {3, 7}, {3, 4}, {0, 4}});
+  const std::vector<orthowatch::region_piece> pieces =
+      orthowatch::eroded({xy.data(), xy.size() / 2}, 0.5);
+  REQUIRE(pieces.size() == 2);
+  auto area = [](const orthowatch::region_piece& p) {
+    double twice = 0;
+    const std::size_t n = p.outer.size() / 2;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t j = (i + 1) % n;
+      twice += p.outer[2 * i] * p.outer[2 * j + 1] - p.outer[2 * j] * p.outer[2 * i + 1];
+    }
+    return twice / 2;
+  };
+  const double a = std::min(area(pieces[0]), area(pieces[1]));
+  const double b = std::max(area(pieces[0]), area(pieces[1]));
+  CHECK(b == 9);
+  CHECK(a == 9 - 3.0 / 16 * 3.0 / 16);  // the corner removed is 3/16 by 3/16
+  orthowatch::solve_options o;
+  o.start = point{5, 5};
+  const orthowatch::clearance_solution s =
+      orthowatch::solve_with_clearance({xy.data(), xy.size() / 2}, 0.5, true, o);
+  CHECK(s.pieces == 2);
+  CHECK(s.planned.found.points.front() == point{5, 5});
+}

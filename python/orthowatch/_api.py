@@ -415,8 +415,9 @@ def eroded(polygon: PolygonLike, clearance: float) -> List[Dict[str, Any]]:
     in P. It is computed exactly, and regularised (where it is only a segment or a point, such
     as a door exactly 2r wide, it counts as closed); where x + r is not a double, the side is
     moved inwards to the nearest double, so the region returned always lies inside the exact
-    one (docs/theory/clearance.md). Where two parts would touch only at a corner, a sliver of
-    one is removed so that every piece is a valid polygon.
+    one (docs/theory/clearance.md). Where two parts would touch only at a corner, a small
+    corner of one (a sixteenth of its grid cell's width and height) is removed so that every
+    piece is a valid polygon.
 
     Parameters
     ----------

@@ -76,9 +76,11 @@ class MissingDependencyError(OrthowatchError, ImportError):
 class ClearanceError(OrthowatchError):
     """A robot of the requested clearance cannot do the job.
 
-    ``reason`` is ``"does_not_fit"`` (its square footprint fits nowhere in P) or
-    ``"part_unseen"`` (part of P stays unseen from every route this planner found where the
-    robot fits: a gap narrower than the robot, or a part of the building it cannot reach).
+    ``reason`` is ``"does_not_fit"`` (its square footprint fits nowhere in P),
+    ``"unseeable"`` (under "axis": part of P is seen from no point where the robot can go,
+    proven; typically the r x r squares in convex corners) or ``"part_unseen"`` (part of P stays
+    unseen from the route planned: a gap narrower than the robot, a part of the building it
+    cannot reach; not proven unseeable).
     ``witness`` is an unseen point (x, y), None for ``"does_not_fit"``; ``pieces`` is the number
     of pieces the robot's free space falls into. ``solve(..., unseen="report")`` returns the
     route with the unseen region instead (``Route.unseen``).

@@ -227,6 +227,8 @@ def _route_properties(route: RouteLike, points: np.ndarray) -> Dict[str, Any]:
                      algorithm=route.algorithm, visibility=route.visibility,
                      orientation=route.orientation, solver=route.solver,
                      proven_optimal=route.proven_optimal)
+        if route.clearance is not None:
+            props.update(clearance=route.clearance, unseen=[dict(u) for u in route.unseen])
     return props
 
 
@@ -309,7 +311,28 @@ def to_geojson(polygon: PolygonLike, route: Optional[RouteLike] = None,
 # ---------------------------------------------------------------------------------------------
 
 
-def to_csv(route: RouteLike) -> str:
+def _waypoints(route: RouteLike, map_frame: Any) -> List[Tuple[float, float, float]]:
+    """(x, y, heading) per point: the route's own, or with ``map_frame`` (a GridPolygon from
+    ``read_map``) turned into the map's frame: points by ``map_frame.to_map_frame``, headings
+    plus its angle (wrapped into (-pi, pi])."""
+    points = route_points(route)
+    heads = headings(points)
+    if map_frame is None or getattr(map_frame, "angle", 0.0) == 0.0:
+        return [(float(x), float(y), h) for (x, y), h in zip(points, heads)]
+    turn = math.radians(float(map_frame.angle))
+    turned = map_frame.to_map_frame(points)
+    return [(float(x), float(y), math.remainder(h + turn, 2 * math.pi))
+            for (x, y), h in zip(turned, heads)]
+
+
+def _yaw_quaternion(heading: float) -> Tuple[float, float]:
+    """(z, w) of the yaw quaternion: exact for the four axis headings, else cos/sin of half."""
+    if heading in _YAW_QUATERNION:
+        return _YAW_QUATERNION[heading]
+    return math.sin(heading / 2), math.cos(heading / 2)
+
+
+def to_csv(route: RouteLike, map_frame: Any = None) -> str:
     """The route's waypoints as CSV: the header ``x,y,heading``, then one line per point.
 
     ``heading`` is the direction of the next segment in radians, counter-clockwise from the x
@@ -321,6 +344,10 @@ def to_csv(route: RouteLike) -> str:
     ----------
     route : Route, array_like or geometry
         A :class:`Route` or any route form :func:`verify` takes.
+    map_frame : GridPolygon, optional
+        The plan the route was solved on (:func:`read_map`); its points and headings are then
+        written in the map's frame (turned by ``map_frame.angle``; rounded, so no longer the
+        planning frame's exact doubles).
 
     Returns
     -------
@@ -342,14 +369,13 @@ def to_csv(route: RouteLike) -> str:
     0.1,0,1.5707963267948966
     0.1,2,1.5707963267948966
     """
-    points = route_points(route)
     lines = ["x,y,heading"]
-    for (x, y), heading in zip(points, headings(points)):
+    for x, y, heading in _waypoints(route, map_frame):
         lines.append(f"{coordinate_text(x)},{coordinate_text(y)},{coordinate_text(heading)}")
     return "\n".join(lines) + "\n"
 
 
-def to_pose_list(route: RouteLike) -> List[Dict[str, Dict[str, float]]]:
+def to_pose_list(route: RouteLike, map_frame: Any = None) -> List[Dict[str, Dict[str, float]]]:
     """The route as poses shaped like ROS's geometry_msgs/Pose (the pose of a PoseStamped).
 
     One dict per point: ``{"position": {"x", "y", "z"}, "orientation": {"x", "y", "z",
@@ -362,6 +388,8 @@ def to_pose_list(route: RouteLike) -> List[Dict[str, Dict[str, float]]]:
     ----------
     route : Route, array_like or geometry
         A :class:`Route` or any route form :func:`verify` takes.
+    map_frame : GridPolygon, optional
+        As in :func:`to_csv`: the poses in the map's frame.
 
     Returns
     -------
@@ -379,16 +407,15 @@ def to_pose_list(route: RouteLike) -> List[Dict[str, Dict[str, float]]]:
     >>> poses[0]["position"], poses[0]["orientation"]
     ({'x': 0.0, 'y': 0.0, 'z': 0.0}, {'x': 0.0, 'y': 0.0, 'z': 0.7071067811865476, 'w': 0.7071067811865476})
     """
-    points = route_points(route)
     poses = []
-    for (x, y), heading in zip(points, headings(points)):
-        qz, qw = _YAW_QUATERNION[heading]
+    for x, y, heading in _waypoints(route, map_frame):
+        qz, qw = _yaw_quaternion(heading)
         poses.append({"position": {"x": float(x), "y": float(y), "z": 0.0},
                       "orientation": {"x": 0.0, "y": 0.0, "z": qz, "w": qw}})
     return poses
 
 
-def to_ros_path(route: RouteLike, frame_id: str = "map") -> Dict[str, Any]:
+def to_ros_path(route: RouteLike, frame_id: str = "map", map_frame: Any = None) -> Dict[str, Any]:
     """The route shaped like ROS's nav_msgs/Path, for a node to publish without orthowatch
     depending on ROS.
 
@@ -402,6 +429,8 @@ def to_ros_path(route: RouteLike, frame_id: str = "map") -> Dict[str, Any]:
         A :class:`Route` or any route form :func:`verify` takes.
     frame_id : str
         The frame the coordinates are in.
+    map_frame : GridPolygon, optional
+        As in :func:`to_csv`: the poses in the map's frame.
 
     Returns
     -------
@@ -425,7 +454,7 @@ def to_ros_path(route: RouteLike, frame_id: str = "map") -> Dict[str, Any]:
         raise InvalidArgumentError(f"frame_id must be a string, got {frame_id!r}")
     return {"header": {"frame_id": frame_id},
             "poses": [{"header": {"frame_id": frame_id}, "pose": pose}
-                      for pose in to_pose_list(route)]}
+                      for pose in to_pose_list(route, map_frame)]}
 
 
 # ---------------------------------------------------------------------------------------------

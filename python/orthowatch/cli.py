@@ -117,7 +117,7 @@ from ._formats import (coordinate_number, exact_length, exact_number, looks_like
 from ._grid import GridPolygon
 from ._map_files import read_map
 from ._svg import to_svg
-from ._verify_api import Coverage, verify
+from ._verify_api import Coverage, as_route_array, verify
 
 EXIT_NOT_COVERED = 1  # verify --check only
 EXIT_BAD_INPUT = 2
@@ -217,9 +217,7 @@ def _add_solve(cmd: _Parser) -> None:
                      help="map files: plan in the frame of the dominant wall direction, the "
                      "route printed in the map's frame with the angle (default: %(default)s, "
                      "the map's own axes)")
-    cmd.add_argument("--simplify", type=float, metavar="S",
-                     help="map files: remove staircase steps smaller than S metres, staying "
-                     "inside the free space (default: none)")
+    _add_map_options(cmd)
     _add_format(cmd, SOLVE_FORMATS)
     cmd.add_argument("--frame-id", metavar="ID",
                      help=f"the frame_id of --format ros-path (default: {DEFAULT_FRAME_ID})")
@@ -236,14 +234,15 @@ def _add_solve(cmd: _Parser) -> None:
 def _add_verify(cmd: _Parser) -> None:
     cmd.one_line_usage = "orthowatch verify POLYGON_FILE ROUTE_FILE [options]"
     cmd.add_argument("polygon_file", metavar="POLYGON_FILE",
-                     help="polygon file (JSON, GeoJSON, WKT or a ROS map .yaml), '-' for "
-                     "stdin")
+                     help="polygon file (JSON, GeoJSON, WKT or a ROS map .yaml: the free piece "
+                     "that holds the route's start), '-' for stdin")
     cmd.add_argument("route_file", metavar="ROUTE_FILE",
                      help="route file (JSON, GeoJSON or WKT), '-' for stdin")
     _add_visibility(cmd)
     cmd.add_argument("--clearance", type=float, metavar="R",
                      help="also check that a robot with a square footprint of half-width R, "
                      "its centre on the route, stays inside the polygon (default: none)")
+    _add_map_options(cmd)
     _add_format(cmd, VERIFY_FORMATS)
     cmd.add_argument("--check", action="store_true",
                      help="exit with status 1 when the route does not cover (or, with "
@@ -253,6 +252,19 @@ def _add_verify(cmd: _Parser) -> None:
                      help="also draw the polygon, the route and the unseen region into this "
                      "SVG file (default: none)")
     _add_input_limit(cmd)
+
+
+def _add_map_options(cmd: argparse.ArgumentParser) -> None:
+    cmd.add_argument("--simplify", type=float, metavar="S",
+                     help="map files: remove staircase steps smaller than S metres, staying "
+                     "inside the free space (default: none)")
+    cmd.add_argument("--min-free-area", type=float, default=0.0, metavar="A",
+                     help="map files: free specks smaller than A square metres are not "
+                     "candidates for the plan (default: %(default)s)")
+    cmd.add_argument("--min-obstacle-area", type=float, default=0.0, metavar="A",
+                     help="map files: obstacles smaller than A square metres inside the plan "
+                     "count as free (laser noise; the one option that can add space) "
+                     "(default: %(default)s)")
 
 
 def _add_visibility(cmd: argparse.ArgumentParser) -> None:
@@ -369,8 +381,9 @@ def _map_polygon(path: str, args: argparse.Namespace) -> GridPolygon:
     """A ROS map_server map: the free piece holding --start (in the map's frame), else the
     largest, in the map's axes unless solve --align auto."""
     align = getattr(args, "align", "none")
-    return read_map(path, align="auto" if align == "auto" else None,
-                    simplify=getattr(args, "simplify", None), start=getattr(args, "start", None))
+    return read_map(path, align="auto" if align == "auto" else None, simplify=args.simplify,
+                    start=getattr(args, "start", None), min_free_area=args.min_free_area,
+                    min_obstacle_area=args.min_obstacle_area)
 
 
 _POLYGON_LOADERS: Dict[str, Callable[[str, argparse.Namespace], Any]] = {
@@ -450,7 +463,8 @@ def _clearance_summary(route: Route) -> str:
 def _route_summary(route: Route) -> str:
     pts = " -> ".join(f"({_number(x)}, {_number(y)})" for x, y in route.points)
     return (
-        f"route ({route.visibility} visibility, {route.algorithm} algorithm, "
+        f"route ({route.visibility} visibility, {route.algorithm} algorithm"
+        f"{' on the robot' + chr(39) + 's free space' if route.clearance is not None else ''}, "
         f"{route.orientation} frame): "
         f"{_count(route.bends, 'bend')} (at least {route.bends_lower_bound} needed"
         f"{', proven optimal' if route.proven_optimal else ''}), length {_number(route.length)}"
@@ -471,19 +485,28 @@ def _json_numbers(obj: Any) -> Any:
 
 
 def _render_route(fmt: str, polygon: Any, route: Route, args: argparse.Namespace) -> str:
-    """The solve output in format `fmt`, ending with a newline."""
+    """The solve output in format `fmt`, ending with a newline; for a turned map (_turned), in
+    the map's frame (rotated, so rounded), with its angle."""
+    frame = polygon if _turned(polygon) else None
+    if frame is not None and fmt not in _MAP_FRAME_FORMATS:
+        raise _InputError(f"the map's frame is turned by {frame.angle} degrees, and --format "
+                          f"{fmt} would draw the planning frame: use one of "
+                          f"{', '.join(_MAP_FRAME_FORMATS)}")
+    in_map = route if frame is None else dataclasses.replace(
+        route, points=frame.to_map_frame(route.points))
     if fmt == "text":
-        return _route_summary(route) + "\n"
+        return _route_summary(in_map) + "\n"
     if fmt == "json":
-        return json.dumps(_route_json(route)) + "\n"
+        turned = {} if frame is None else {"angle": _number(float(frame.angle))}
+        return json.dumps({**_route_json(in_map), **turned}) + "\n"
     if fmt == "geojson":
         return json.dumps(to_geojson(polygon, route)) + "\n"
     if fmt == "csv":
-        return to_csv(route)
+        return to_csv(route, map_frame=frame)
     if fmt == "wkt":
         return route_to_wkt(route) + "\n"
     frame_id = DEFAULT_FRAME_ID if args.frame_id is None else args.frame_id
-    return json.dumps(_json_numbers(to_ros_path(route, frame_id))) + "\n"
+    return json.dumps(_json_numbers(to_ros_path(route, frame_id, map_frame=frame))) + "\n"
 
 
 def _coverage_json(c: Coverage) -> Dict[str, Any]:
@@ -537,22 +560,23 @@ def _render_coverage(fmt: str, polygon: Any, route: Any, c: Coverage) -> str:
 def _solve_file(path: str, args: argparse.Namespace) -> Tuple[Any, Route]:
     polygon = _load_polygon(path, args)
     start = args.start
-    turned = isinstance(polygon, GridPolygon) and polygon.angle != 0
-    if turned and start is not None:
+    if _turned(polygon) and start is not None:
         start = tuple(polygon.from_map_frame([start])[0])  # into the planning frame
     route = solve(
         polygon, visibility=args.visibility, algorithm=args.algorithm, start=start,
         orientation=args.orientation, max_steps=args.max_steps, time_limit=args.time_limit,
         clearance=args.clearance, unseen=args.unseen,
     )
-    if turned:  # printed in the map's frame: rotated, so no longer exact doubles of the plan
-        points = polygon.to_map_frame(route.points)
-        points.setflags(write=False)
-        route = dataclasses.replace(route, points=points)
-        polygon = {"type": "Polygon", "coordinates": [
-            polygon.to_map_frame(np.asarray(ring)).tolist()
-            for ring in polygon.__geo_interface__["coordinates"]]}
     return polygon, route
+
+
+def _turned(polygon: Any) -> bool:
+    """A map whose planning frame is not the map's (origin yaw, or --align auto)."""
+    return isinstance(polygon, GridPolygon) and polygon.angle != 0
+
+
+# Formats that can be written in a turned map's own frame (the others draw the planning frame).
+_MAP_FRAME_FORMATS = ("text", "json", "csv", "ros-path")
 
 
 def _run_solve(args: argparse.Namespace) -> int:
@@ -562,6 +586,9 @@ def _run_solve(args: argparse.Namespace) -> int:
     if len(args.file) > 1 or args.out is not None:
         return _run_batch(args, fmt)
     polygon, route = _solve_file(args.file[0], args)
+    if args.svg is not None and _turned(polygon):
+        raise _InputError(f"--svg draws the planning frame, and the map's frame is turned by "
+                          f"{polygon.angle} degrees")
     if args.svg is not None:  # before stdout: a failure here leaves stdout empty
         _write_file(Path(args.svg), to_svg(polygon, route))
     sys.stdout.write(_render_route(fmt, polygon, route, args))
@@ -572,12 +599,14 @@ def _run_verify(args: argparse.Namespace) -> int:
     fmt = _output_format(args)
     if args.polygon_file == "-" and args.route_file == "-":
         raise _InputError("only one of POLYGON_FILE and ROUTE_FILE can be '-' (stdin)")
+    route = _load_route(args.route_file, args)
+    # a map's plan is the free piece that holds the route's start, as solve chose it
+    args.start = tuple(float(v) for v in as_route_array(route)[0])
     polygon = _load_polygon(args.polygon_file, args)
-    if isinstance(polygon, GridPolygon) and polygon.angle != 0:
+    if _turned(polygon):
         raise _InputError(f"{args.polygon_file}: the map's frame is turned by {polygon.angle} "
                           "degrees (origin yaw); verify checks routes in the planning frame "
                           "only, in Python: orthowatch.verify(read_map(...), route)")
-    route = _load_route(args.route_file, args)
     coverage = verify(polygon, route, visibility=args.visibility, clearance=args.clearance)
     if args.svg is not None:
         _write_file(Path(args.svg), to_svg(polygon, route, coverage))

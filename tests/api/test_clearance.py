@@ -213,3 +213,28 @@ def test_cli_solves_a_ros_map_for_a_robot(tmp_path):
     points = np.array([[p["pose"]["position"]["x"], p["pose"]["position"]["y"]]
                        for p in path["poses"]])
     assert orthowatch.verify(plan, points, clearance=0.3).keeps_clearance
+
+
+def test_cli_prints_a_turned_map_s_route_in_the_map_frame(tmp_path):
+    """A map whose origin has a yaw: the plan is in the grid's axes, the ROS path and CSV in
+    the map's frame (headings turned by the yaw), and formats that draw the planning frame are
+    refused in one line."""
+    grid = maps.rasterise(maps.office(), 0.1)
+    yaml = maps.write_map(tmp_path, grid, 0.1, origin=(0.0, 0.0, 0.5))
+    plan = orthowatch.read_map(yaml)
+    assert plan.angle != 0
+    start = plan.to_map_frame([(2.2, 2.2)])[0].tolist()
+    proc = cli.run("solve", yaml, "--start", *start, "--clearance", "0.3", "--format",
+                   "ros-path")
+    assert proc.returncode == 0, proc.stderr
+    poses = json.loads(proc.stdout)["poses"]
+    first = poses[0]["pose"]["position"]
+    assert abs(first["x"] - start[0]) < 1e-9 and abs(first["y"] - start[1]) < 1e-9
+    route = orthowatch.solve(plan, start=(2.2, 2.2), clearance=0.3)
+    expected = orthowatch.to_ros_path(route, map_frame=plan)["poses"]
+    assert [p["pose"] for p in poses] == [p["pose"] for p in expected]
+    yaw = [2 * np.arctan2(p["pose"]["orientation"]["z"], p["pose"]["orientation"]["w"])
+           for p in poses]
+    assert all(abs(np.remainder(y - 0.5 + np.pi / 4, np.pi / 2) - np.pi / 4) < 1e-9 for y in yaw)
+    cli.assert_bad_input(cli.run("solve", yaml, "--start", *start, "--clearance", "0.3",
+                                 "--format", "wkt"), "turned", "planning frame")

@@ -28,6 +28,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <set>
 #include <utility>
 #include <vector>
@@ -155,15 +156,96 @@ inline cell_region as_cell_region(const std::vector<eroded_column>& columns) {
   return region;
 }
 
+// A boundary strictly between a and b, a sixteenth of the way from a (or none when no double
+// lies strictly between them far enough from both).
+inline std::optional<double> near_boundary(double a, double b) {
+  const double m = a + (b - a) / 16;
+  if (a < m && m < b) return m;
+  return std::nullopt;
+}
+
+// The places where cells of columns k and k + 1 meet only at a corner: (k, row boundary b,
+// whether the right column's cell there is above b).
+struct contact {
+  std::size_t column;
+  std::uint32_t boundary;
+  bool right_above;
+};
+
+inline std::vector<contact> corner_contacts(const cell_region& g) {
+  std::vector<contact> out;
+  for (std::size_t k = 0; k + 1 < g.columns.size(); ++k) {
+    std::vector<std::uint32_t> left_lo, left_hi;
+    for (const cell_run& run : g.columns[k]) {
+      left_lo.push_back(run.lo);
+      left_hi.push_back(run.hi);
+    }
+    for (const cell_run& run : g.columns[k + 1]) {
+      if (std::binary_search(left_hi.begin(), left_hi.end(), run.lo)) out.push_back({k, run.lo, true});
+      if (std::binary_search(left_lo.begin(), left_lo.end(), run.hi)) out.push_back({k, run.hi, false});
+    }
+  }
+  return out;
+}
+
+// The region on a finer grid: every boundary of `more_xs` and `more_ys` added (the region itself
+// is unchanged; runs are renumbered, and a split column repeats its runs).
+inline cell_region refined(const cell_region& g, std::vector<double> more_xs,
+                           std::vector<double> more_ys) {
+  cell_region out;
+  out.xs = g.xs;
+  out.xs.insert(out.xs.end(), more_xs.begin(), more_xs.end());
+  std::sort(out.xs.begin(), out.xs.end());
+  out.xs.erase(std::unique(out.xs.begin(), out.xs.end()), out.xs.end());
+  out.ys = g.ys;
+  out.ys.insert(out.ys.end(), more_ys.begin(), more_ys.end());
+  std::sort(out.ys.begin(), out.ys.end());
+  out.ys.erase(std::unique(out.ys.begin(), out.ys.end()), out.ys.end());
+  auto row = [&](std::uint32_t old_boundary) {
+    const double y = g.ys[old_boundary];
+    return static_cast<std::uint32_t>(std::lower_bound(out.ys.begin(), out.ys.end(), y) -
+                                      out.ys.begin());
+  };
+  std::size_t old_column = 0;
+  for (std::size_t k = 0; k + 1 < out.xs.size(); ++k) {
+    while (g.xs[old_column + 1] <= out.xs[k]) ++old_column;
+    std::vector<cell_run> runs;
+    for (const cell_run& run : g.columns[old_column]) runs.push_back({row(run.lo), row(run.hi)});
+    out.columns.push_back(std::move(runs));
+  }
+  return out;
+}
+
+// Before separate_corner_contacts removes a cell at each corner contact, the cells there are
+// made small: the erosion's cells can be whole rooms, and removing one would lose the room. The
+// right column's cell at a contact is split a sixteenth of its width and height from the contact,
+// so what is removed is that small corner (still a subset: conservative).
+inline cell_region with_small_cells_at_contacts(cell_region g) {
+  const std::vector<contact> contacts = corner_contacts(g);
+  if (contacts.empty()) return g;
+  std::vector<double> more_xs, more_ys;
+  for (const contact& c : contacts) {
+    const std::size_t k = c.column + 1;
+    if (auto x = near_boundary(g.xs[k], g.xs[k + 1])) more_xs.push_back(*x);
+    const std::uint32_t b = c.boundary;
+    const auto y = c.right_above ? near_boundary(g.ys[b], g.ys[b + 1])
+                                 : near_boundary(g.ys[b], g.ys[b - 1]);
+    if (y) more_ys.push_back(*y);
+  }
+  return refined(g, std::move(more_xs), std::move(more_ys));
+}
+
 }  // namespace detail
 
 // The erosion of the valid polygon `p` (check_polygon) by the square [-r, r]^2, regularised and
-// rounded inwards (see the header comment), on the grid of its own coordinates. r must be finite
-// and non-negative (r = 0 gives P itself).
+// rounded inwards (see the header comment), on the grid of its own coordinates (refined near
+// corner contacts, so that separating them removes only small cells). r must be finite and
+// non-negative (r = 0 gives P itself).
 inline cell_region eroded_region(const polygon& p, double r) {
   if (!(r >= 0) || !std::isfinite(r))
     throw invalid_argument_error("clearance must be finite and non-negative");
-  return detail::as_cell_region(detail::vertically_eroded(detail::horizontally_eroded(p, r), r));
+  return detail::with_small_cells_at_contacts(
+      detail::as_cell_region(detail::vertically_eroded(detail::horizontally_eroded(p, r), r)));
 }
 
 }  // namespace orthowatch

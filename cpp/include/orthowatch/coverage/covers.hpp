@@ -74,43 +74,51 @@ class uncovered_counter {
   std::vector<node> node_;
 };
 
-// True iff the union of `seen` contains the union of `cells` (closed boxes of positive area).
-inline bool boxes_cover(const std::vector<rectangle>& seen, const std::vector<cell>& cells) {
+// The sweep over x of boxes of two kinds, the seen rectangles and P's cells: the distinct heights
+// of all their sides, and for every box an event where it starts (+1) and one where it ends
+// (-1), over the elementary y-intervals [lo, hi) between those heights; sorted by x.
+struct box_event {
+  double x;
+  int delta;
+  bool is_rectangle;
+  std::size_t lo, hi;
+};
+
+struct box_sweep {
   std::vector<double> ys;
+  std::vector<box_event> events;
+};
+
+inline box_sweep sweep_of(const std::vector<rectangle>& seen, const std::vector<cell>& cells) {
+  box_sweep out;
+  std::vector<double>& ys = out.ys;
   ys.reserve(2 * (seen.size() + cells.size()));
-  for (const rectangle& r : seen) {
-    ys.push_back(r.y_min);
-    ys.push_back(r.y_max);
-  }
-  for (const cell& c : cells) {
-    ys.push_back(c.y_bottom);
-    ys.push_back(c.y_top);
-  }
+  for (const rectangle& r : seen) ys.insert(ys.end(), {r.y_min, r.y_max});
+  for (const cell& c : cells) ys.insert(ys.end(), {c.y_bottom, c.y_top});
   std::sort(ys.begin(), ys.end());
   ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
   auto rank = [&](double y) {
     return static_cast<std::size_t>(std::lower_bound(ys.begin(), ys.end(), y) - ys.begin());
   };
-
-  struct event {
-    double x;
-    int delta;
-    bool is_rectangle;
-    std::size_t lo, hi;
-  };
-  std::vector<event> events;
-  events.reserve(2 * (seen.size() + cells.size()));
+  out.events.reserve(2 * (seen.size() + cells.size()));
   for (const rectangle& r : seen) {
-    events.push_back({r.x_min, +1, true, rank(r.y_min), rank(r.y_max)});
-    events.push_back({r.x_max, -1, true, rank(r.y_min), rank(r.y_max)});
+    out.events.push_back({r.x_min, +1, true, rank(r.y_min), rank(r.y_max)});
+    out.events.push_back({r.x_max, -1, true, rank(r.y_min), rank(r.y_max)});
   }
   for (const cell& c : cells) {
-    events.push_back({c.x_left, +1, false, rank(c.y_bottom), rank(c.y_top)});
-    events.push_back({c.x_right, -1, false, rank(c.y_bottom), rank(c.y_top)});
+    out.events.push_back({c.x_left, +1, false, rank(c.y_bottom), rank(c.y_top)});
+    out.events.push_back({c.x_right, -1, false, rank(c.y_bottom), rank(c.y_top)});
   }
-  std::sort(events.begin(), events.end(),
-            [](const event& a, const event& b) { return a.x < b.x; });
+  std::sort(out.events.begin(), out.events.end(),
+            [](const box_event& a, const box_event& b) { return a.x < b.x; });
+  return out;
+}
 
+// True iff the union of `seen` contains the union of `cells` (closed boxes of positive area).
+inline bool boxes_cover(const std::vector<rectangle>& seen, const std::vector<cell>& cells) {
+  const box_sweep sweep = sweep_of(seen, cells);
+  const std::vector<double>& ys = sweep.ys;
+  const std::vector<box_event>& events = sweep.events;
   uncovered_counter counter(ys.size() > 1 ? ys.size() - 1 : 1);
   for (std::size_t i = 0; i < events.size();) {
     const double x = events[i].x;

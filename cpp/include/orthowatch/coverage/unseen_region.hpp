@@ -21,6 +21,7 @@
 #include "../core/polygon_with_holes.hpp"
 #include "../core/route.hpp"
 #include "../decompose/vertical.hpp"
+#include "covers.hpp"
 #include "seen_region.hpp"
 
 namespace orthowatch {
@@ -28,33 +29,9 @@ namespace detail {
 
 inline std::vector<rectangle> unseen_boxes(const std::vector<rectangle>& seen,
                                            const std::vector<cell>& cells) {
-  std::vector<double> ys;
-  for (const rectangle& r : seen) ys.insert(ys.end(), {r.y_min, r.y_max});
-  for (const cell& c : cells) ys.insert(ys.end(), {c.y_bottom, c.y_top});
-  std::sort(ys.begin(), ys.end());
-  ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
-  auto rank = [&](double y) {
-    return static_cast<std::size_t>(std::lower_bound(ys.begin(), ys.end(), y) - ys.begin());
-  };
-
-  struct event {
-    double x;
-    int delta;
-    bool is_rectangle;
-    std::size_t lo, hi;
-  };
-  std::vector<event> events;
-  for (const rectangle& r : seen) {
-    events.push_back({r.x_min, +1, true, rank(r.y_min), rank(r.y_max)});
-    events.push_back({r.x_max, -1, true, rank(r.y_min), rank(r.y_max)});
-  }
-  for (const cell& c : cells) {
-    events.push_back({c.x_left, +1, false, rank(c.y_bottom), rank(c.y_top)});
-    events.push_back({c.x_right, -1, false, rank(c.y_bottom), rank(c.y_top)});
-  }
-  std::sort(events.begin(), events.end(),
-            [](const event& a, const event& b) { return a.x < b.x; });
-
+  const box_sweep sweep = sweep_of(seen, cells);
+  const std::vector<double>& ys = sweep.ys;
+  const std::vector<box_event>& events = sweep.events;
   const std::size_t rows = ys.empty() ? 0 : ys.size() - 1;
   std::vector<int> in_cells(rows, 0), in_seen(rows, 0);
   std::vector<rectangle> out;

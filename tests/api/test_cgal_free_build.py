@@ -59,7 +59,9 @@ def cgal_free(tmp_path_factory) -> SimpleNamespace:
         sys.executable, "-m", "pip", "wheel", "--no-deps", "--quiet", "--wheel-dir", str(wheels),
         *([] if isolated else ["--no-build-isolation"]),
         f"-Cbuild-dir={build}",
-        "-Ccmake.build-type=Release",
+        # Debug (-O0) compiles in about half the time of the default Release; nothing checked
+        # here (links, sources read, licences, the typed error) depends on the build type.
+        "-Ccmake.build-type=Debug",
         "-Ccmake.define.ORTHOWATCH_WITH_CGAL=OFF",
         "-Ccmake.define.CMAKE_DISABLE_FIND_PACKAGE_CGAL=ON",
         str(REPO),

@@ -68,7 +68,7 @@ class Route:
 
     Methods
     -------
-    to_pose_list()
+    to_pose_list(map_frame=None)
         The route as poses shaped like ROS's geometry_msgs/Pose, the yaw the heading of the
         next segment (:func:`to_pose_list`).
     """
@@ -99,8 +99,9 @@ class Route:
             self._lower.append(int(_core.bends_lower_bound(outer, self._start, holes)))
         return self._lower[0]
 
-    def to_pose_list(self) -> List[Dict[str, Dict[str, float]]]:
-        """The route as poses shaped like ROS's geometry_msgs/Pose: :func:`to_pose_list`.
+    def to_pose_list(self, map_frame: Any = None) -> List[Dict[str, Dict[str, float]]]:
+        """The route as poses shaped like ROS's geometry_msgs/Pose: :func:`to_pose_list` (with
+        ``map_frame``, a turned map's plan, in the map's frame).
 
         Examples
         --------
@@ -112,7 +113,7 @@ class Route:
         """
         from ._formats import to_pose_list  # here: _formats imports this module
 
-        return to_pose_list(self)
+        return to_pose_list(self, map_frame)
 
     @property
     def __geo_interface__(self) -> Dict[str, Any]:

@@ -8,11 +8,12 @@
 // 2. A route covering that piece, by the solver table (any algorithm), in the piece.
 // 3. It is checked exactly against P itself (coverage/unseen_region.hpp). Under "rect" it sees
 //    everything within r of the piece (Lemma C2), so what it misses is where the robot's body
-//    never reaches: gaps narrower than 2r, and other pieces. For each part left unseen, a point
-//    of the piece on the unseen point's vertical or horizontal chord of P sees it under both
-//    models; the route drives on to the nearest such point through the piece, and P is checked
-//    again. A bounded number of such detours.
-// 4. What is still unseen is reported as rectangles (or is a clearance_error, the default).
+//    never reaches: gaps narrower than 2r, and other pieces. Then drives: where a cell of P and
+//    a cell of the piece overlap, a straight drive across the overlap sees the whole of P's
+//    cell there (its chords), under both models (Lemma C3); the route drives on, through the
+//    piece, across the nearest such overlap that meets what is unseen, each at most once.
+// 4. What is still unseen is reported as rectangles (or is a clearance_error, the default);
+//    under "axis" it is then seen from no point of the piece at all.
 // The route lies in the piece, so the robot's square stays in P, exactly; coverage is decided
 // exactly on P. Nothing here claims optimality: the solver's guarantee was for the piece.
 #pragma once

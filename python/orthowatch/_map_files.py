@@ -98,7 +98,8 @@ def read_map(path: PathLike, *, align: Align = None, simplify: Optional[float] =
         ``orthowatch solve map.yaml`` agree. ``"auto"``: find the dominant wall direction
         (modulo 90 degrees; within 0.11 degrees on the generated rotated offices, curved walls
         among them) and plan in a grid turned to it, resampled conservatively: a cell of the
-        turned grid is free only if every map cell it overlaps is free, so the polygon stays
+        turned grid is free only if every map cell it overlaps is free (an overlap test in
+        floating point, with a margin of 1e-9 cell, not an exact one), so the polygon stays
         inside the free space. When no direction stands out (curved walls only), or the
         walls are axis-parallel to within one cell across the map, the map's own axes are
         kept (``angle`` is then the yaw alone).

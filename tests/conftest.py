@@ -7,8 +7,9 @@ VERIFY_LIMIT vertices (larger ones, used only by the reference comparisons, woul
 slow; their routes equal the reference's, which is checked on the small ones). A route that does
 not cover fails the test that produced it.
 
-Every test is also marked with its folder's layer (``api``, ``solvers``, ``oracles``, ``theory``;
-registered in pyproject.toml), so that ``pytest -m theory`` runs one layer; see README.md.
+Every test is also marked with its folder's layer (``api``, ``solvers``, ``oracles``, ``theory``,
+``fuzz``; registered in pyproject.toml), so that ``pytest -m theory`` runs one layer; see
+README.md.
 """
 
 from __future__ import annotations
@@ -20,8 +21,11 @@ import pytest
 import orthowatch
 import orthowatch._api
 
+# ORTHOWATCH_SHARD=k/n: one shard of the suite (scripts/test.sh runs one per core).
+pytest_plugins = ["tests.support.shards"]
+
 VERIFY_LIMIT = 20_000
-LAYERS = ("api", "solvers", "oracles", "theory")
+LAYERS = ("api", "solvers", "oracles", "theory", "fuzz")
 TESTS = Path(__file__).resolve().parent
 
 

@@ -7,6 +7,9 @@ size's own):
 - ``python ms``: ``orthowatch.solve`` on a C-contiguous float64 array,
 - ``ref ms``: the pure-Python reference sweep (n <= 10^5 only),
 - ``sum ms``: one numpy pass (``np.sum``) over the same coordinate array,
+- ``copy ms``: one copy of that array (``ndarray.copy``, 16 bytes a vertex): the work the
+  bindings add by copying every input before they release the GIL (issue 23: another thread may
+  write to the caller's array during the call), and ``copy %``, its share of ``python ms``,
 - ``ratio``: python / sum, ``py/cpp``: python / cpp, ``ns/vertex``: cpp time per vertex,
 - ``peak MB``: the process's peak resident memory.
 
@@ -52,7 +55,9 @@ bends, the unseen rectangles reported, both times and the solve's ratio to one n
 
 ``python -m orthowatch.bench --verify`` prints instead, for n = 10^2 ... 10^5, the time of
 ``orthowatch.verify`` (exact, CGAL) on the paper's route under both models (target: <= 2 s at
-10^4 vertices, near-linear growth), with the route's size and time per vertex.
+10^4 vertices, near-linear growth), with the route's size and time per vertex, and the same for
+a route of one point, which leaves almost all of P unseen (issue 23: the exact uncovered region
+and its area at 10^5 vertices), with the process's peak memory.
 """
 
 from __future__ import annotations
@@ -100,6 +105,7 @@ def measure_one(n: int, repeat: int, visibility: Visibility = "rect") -> Dict[st
     cpp = min(_core.solve(vertices, visibility, "paper")[5] for _ in range(reps))
     python = _best_of(reps, lambda: solve(vertices, visibility=visibility, algorithm="paper"))
     numpy_sum = _best_of(reps * 3, lambda: np.sum(vertices))
+    copy = _best_of(reps * 3, vertices.copy)
     ref = float("nan")
     if n <= REFERENCE_LIMIT:
         ref = _best_of(1, lambda: reference.solve(vertices, visibility=visibility))
@@ -110,6 +116,7 @@ def measure_one(n: int, repeat: int, visibility: Visibility = "rect") -> Dict[st
         "python": python,
         "ref": ref,
         "sum": numpy_sum,
+        "copy": copy,
         "peak_mb": peak_kb / 1024.0,
     }
 
@@ -119,13 +126,14 @@ def _row(m: Dict[str, float]) -> str:
     return (
         f"{int(m['n']):>10d} {m['cpp'] * 1e3:9.3f} {m['python'] * 1e3:10.3f} {ref:>10} "
         f"{m['sum'] * 1e3:8.3f} {m['python'] / m['sum']:7.2f} {m['python'] / m['cpp']:7.2f} "
-        f"{m['cpp'] / m['n'] * 1e9:10.2f} {m['peak_mb']:8.1f}"
+        f"{m['cpp'] / m['n'] * 1e9:10.2f} {m['peak_mb']:8.1f} {m['copy'] * 1e3:8.3f} "
+        f"{m['copy'] / m['python'] * 100:6.1f}"
     )
 
 
 HEADER = (
     f"{'n':>10} {'cpp ms':>9} {'python ms':>10} {'ref ms':>10} {'sum ms':>8} {'ratio':>7} "
-    f"{'py/cpp':>7} {'ns/vertex':>10} {'peak MB':>8}"
+    f"{'py/cpp':>7} {'ns/vertex':>10} {'peak MB':>8} {'copy ms':>8} {'copy %':>6}"
 )
 
 
@@ -223,17 +231,22 @@ def verify_table(sizes: List[int]) -> None:
     from . import solve, verify
     from ._generate import generate
 
-    print("orthowatch.bench --verify: orthowatch.verify on the paper's route (one run each)")
-    print(f"{'n':>8} {'model':>6} {'route pts':>10} {'verify s':>10} {'us/vertex':>10} {'covers':>7}")
+    print("orthowatch.bench --verify: orthowatch.verify on the paper's route, and on the first "
+          "vertex alone (almost all of P unseen), one run each; peak MB of the process so far")
+    print(f"{'n':>8} {'model':>6} {'route pts':>10} {'verify s':>10} {'us/vertex':>10} "
+          f"{'covers':>7} {'peak MB':>8}")
     for n in sizes:
         vertices = np.ascontiguousarray(generate(_even_vertex_count(n), seed=n), dtype=np.float64)
         for model in ("rect", "axis"):
-            route = solve(vertices, visibility=model, algorithm="paper")
-            t0 = time.perf_counter()
-            coverage = verify(vertices, route, visibility=model)
-            seconds = time.perf_counter() - t0
-            print(f"{len(vertices):>8d} {model:>6} {len(route.points):>10d} {seconds:>10.3f} "
-                  f"{seconds / len(vertices) * 1e6:>10.2f} {str(coverage.covers):>7}", flush=True)
+            routes = [solve(vertices, visibility=model, algorithm="paper").points, vertices[:1]]
+            for route in routes:
+                t0 = time.perf_counter()
+                coverage = verify(vertices, route, visibility=model)
+                seconds = time.perf_counter() - t0
+                peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+                print(f"{len(vertices):>8d} {model:>6} {len(route):>10d} {seconds:>10.3f} "
+                      f"{seconds / len(vertices) * 1e6:>10.2f} {str(coverage.covers):>7} "
+                      f"{peak_mb:>8.0f}", flush=True)
 
 
 PATH_SIZES = [10**3, 10**4, 10**5, 10**6]

@@ -15,9 +15,11 @@ def test_bench_prints_a_row_per_size():
     rows = [line.split() for line in out[2:]]
     assert [int(r[0]) for r in rows] == [1000, 4000]
     for row in rows:
-        assert len(row) == 9
+        assert len(row) == 11
         cpp, python, ref, numpy_sum = (float(v) for v in row[1:5])
         assert cpp > 0 and python >= cpp and ref > 0 and numpy_sum > 0
+        copy, copy_share = float(row[9]), float(row[10])
+        assert copy > 0 and 0 <= copy_share <= 100
 
 
 def test_bench_path_prints_a_row_per_kind_size_and_model():
@@ -72,3 +74,15 @@ def test_bench_clearance_verifies_every_route():
     for row in rows:
         assert row[-1] == "True"  # the footprint stays inside
         assert (row[-2] == "True") == (row[5] == "0")  # covers iff nothing was reported unseen
+
+
+def test_bench_verify_prints_the_paper_route_and_a_one_point_route_per_model():
+    out = subprocess.run(
+        [sys.executable, "-m", "orthowatch.bench", "--verify", "--sizes", "200"],
+        check=True, capture_output=True, text=True,
+    ).stdout.splitlines()
+    rows = [line.split() for line in out[2:]]
+    assert [(r[1], r[2] == "1", r[5]) for r in rows] == [
+        ("rect", False, "True"), ("rect", True, "False"),
+        ("axis", False, "True"), ("axis", True, "False")]
+    assert all(float(r[3]) > 0 and float(r[6]) > 0 for r in rows)

@@ -8,6 +8,7 @@ is that the call stops long before it would have finished.
 from __future__ import annotations
 
 import _thread
+import contextlib
 import signal
 import subprocess
 import sys
@@ -27,10 +28,19 @@ PLAN = orthowatch.generate(200, kind="office", seed=3)
 ENDLESS = 2**50
 
 
-def _interrupt_after(seconds):
+@contextlib.contextmanager
+def _ctrl_c_after(seconds):
+    """Ctrl-C to the main thread after `seconds`. Python's own SIGINT handler is installed for
+    the duration: a runner that started the suite with SIGINT ignored (a background job of a
+    shell) would otherwise make interrupt_main do nothing, and the call would run to its end."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(seconds, _thread.interrupt_main)
     timer.start()
-    return timer
+    try:
+        yield
+    finally:
+        timer.cancel()
+        signal.signal(signal.SIGINT, previous)
 
 
 def test_the_time_limit_stops_the_search_with_the_step_limits_error():
@@ -54,25 +64,18 @@ def test_bad_time_limits_are_refused(bad):
 
 
 def test_ctrl_c_stops_the_search():
-    timer = _interrupt_after(0.3)
     started = time.perf_counter()
-    try:
-        with pytest.raises(KeyboardInterrupt):
-            orthowatch.solve(PLAN, algorithm="optimal", max_steps=ENDLESS)
-    finally:
-        timer.cancel()
+    with _ctrl_c_after(0.3), pytest.raises(KeyboardInterrupt):
+        # The time limit only keeps a broken interrupt from hanging the suite.
+        orthowatch.solve(PLAN, algorithm="optimal", max_steps=ENDLESS, time_limit=60)
     assert time.perf_counter() - started < 3
 
 
 def test_ctrl_c_stops_verify():
     polygon = orthowatch.generate(60_000, seed=1).astype(np.float64)  # about 5 s to verify
-    timer = _interrupt_after(0.3)
     started = time.perf_counter()
-    try:
-        with pytest.raises(KeyboardInterrupt):
-            orthowatch.verify(polygon, polygon[:1])
-    finally:
-        timer.cancel()
+    with _ctrl_c_after(0.3), pytest.raises(KeyboardInterrupt):
+        orthowatch.verify(polygon, polygon[:1])
     assert time.perf_counter() - started < 3
 
 
@@ -88,12 +91,16 @@ def test_other_threads_are_not_interrupted_and_still_finish():
 
 def test_the_cli_exits_130_on_ctrl_c(tmp_path):
     path = write(tmp_path, "plan.json", {"vertices": PLAN.tolist()})
+    # SIGINT set back to its default in the child, for a runner that ignores it (see above);
+    # the time limit keeps a broken interrupt from hanging the suite.
     proc = subprocess.Popen([sys.executable, "-m", "orthowatch", "solve", str(path),
-                             "--algorithm", "optimal", "--max-steps", str(ENDLESS)],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                             "--algorithm", "optimal", "--max-steps", str(ENDLESS),
+                             "--time-limit", "60"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     time.sleep(1.5)  # past the interpreter's start-up, inside the search
     proc.send_signal(signal.SIGINT)
-    out, err = proc.communicate(timeout=30)
+    out, err = proc.communicate(timeout=90)
     assert proc.returncode == 130, err
     assert out == "" and err.splitlines() == ["orthowatch: interrupted"]
 

@@ -468,7 +468,8 @@ def test_random_against_brute_force():
     kinds = {}
     failures = []
     pairs = 0
-    while pairs < 4000:
+    # 4000 pairs, and enough polygons that are not x-monotone (about one in eight), within a bound
+    while (pairs < 4000 or stats["not_x_monotone_polygons"] < 25) and stats["polygons"] < 400:
         g, X, Y = random_polygon_source(rng)
         stats["polygons"] += 1
         fx = coordinate_map(rng, 2 * g.W, X)
@@ -537,7 +538,10 @@ def test_random_against_brute_force():
                     assert not sees(faces, route_boxes(coords), bw, vis)  # checks `sees`
                 try:
                     assert cov.covers == expected, "verify and the brute force disagree"
-                    check_coverage(polygon, coords, vis, cov, rng=rng, faces=faces, samples=2)
+                    # its own generator, so that the polygons drawn next do not depend on the
+                    # shape of verify's answer (the order of its rings, say)
+                    check_coverage(polygon, coords, vis, cov, rng=random.Random(rng.random()),
+                                   faces=faces, samples=2)
                 except AssertionError as exc:
                     failures.append((str(exc).split(":")[0].splitlines()[0], vis, kind, polygon, coords,
                                      cov.covers, expected))  # fmt: skip

@@ -161,8 +161,11 @@ inline bool finite_difference_zero(double v) { return v - v == 0.0; }  // false 
 inline bool closing_edges_clean(const double* a, std::size_t n, bool first_horizontal) {
   const std::size_t len = 2 * n;
   const double xa = a[len - 4], ya = a[len - 3], xb = a[len - 2], yb = a[len - 1];
-  return finite_difference_zero(xa) & finite_difference_zero(ya) & finite_difference_zero(xb) &
-         finite_difference_zero(yb) & ((ya == yb) == first_horizontal) &
+  // Bitwise on bools, without branches; the calls are evaluated first (clang's -Wall warns on
+  // a call as an operand of a bitwise operator on bools).
+  const bool finite_xa = finite_difference_zero(xa), finite_ya = finite_difference_zero(ya),
+             finite_xb = finite_difference_zero(xb), finite_yb = finite_difference_zero(yb);
+  return finite_xa & finite_ya & finite_xb & finite_yb & ((ya == yb) == first_horizontal) &
          ((xa == xb) != first_horizontal) & ((yb == a[1]) != first_horizontal) &
          ((xb == a[0]) == first_horizontal);
 }

@@ -184,9 +184,11 @@ Visit merge_chains(const ring& r, Up up, Low low, Visit visit) {
     const bound_pair h_next = select(step, p.next_h, p.h);
     const double lo = p.h.low(), lo_next = h_next.low(), hi = p.h.up(), hi_next = h_next.up();
     const bool pinched = !((lo > lo_next ? lo : lo_next) < (hi < hi_next ? hi : hi_next));
-    if ((back.bits() != 0) | pinched) reject_step(r, p, nx, step);
+    const bool turns_back = back.bits() != 0;
+    if (turns_back | pinched) reject_step(r, p, nx, step);
     // Only near the ring's end (at most one chain crosses it, once) do indices need the wrap.
-    if (p.up.near_wrap(p.up_next) | p.low.near_wrap(p.low_next)) p.template advance<true>(step);
+    const bool up_wraps = p.up.near_wrap(p.up_next), low_wraps = p.low.near_wrap(p.low_next);
+    if (up_wraps | low_wraps) p.template advance<true>(step);
     else p.template advance<false>(step);
     x = nx;
   }

@@ -87,8 +87,13 @@ class route_simplifier {
   route run(route current) const {
     work_ = 0;
     for (bool changed = true; changed;) {
-      changed = drop_ends(current) | cut_corners(current) | pull_ends(current) |
-                swap_ends(current);
+      // Every pass tries all four, in this order (one statement each: the operands of | would
+      // be unsequenced, and the order would be the compiler's).
+      const bool dropped = drop_ends(current);
+      const bool cut = cut_corners(current);
+      const bool pulled = pull_ends(current);
+      const bool swapped = swap_ends(current);
+      changed = dropped || cut || pulled || swapped;
     }
     return current;
   }

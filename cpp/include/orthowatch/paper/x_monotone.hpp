@@ -133,7 +133,8 @@ inline double align_height(const group_table& g, std::size_t i) {
   if (i == 0) return g[0].high < g[1].high ? g[0].high : g[0].low;
   if (i == k - 1) return g[k - 1].high < g[k - 2].high ? g[k - 1].high : g[k - 1].low;
   // A middle group: peaks are close to random, so no branch.
-  const bool peak = (g[i - 1].high < g[i].high) & (g[i].high > g[i + 1].high);
+  const bool rises = g[i - 1].high < g[i].high, falls = g[i].high > g[i + 1].high;
+  const bool peak = rises & falls;
   return select_if(peak, g[i].low, g[i].high);
 }
 

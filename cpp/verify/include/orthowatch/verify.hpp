@@ -173,21 +173,16 @@ inline std::vector<cgal::polygon> simple_loops(const cgal::polygon& ring) {
   return loops;
 }
 
-// Rebuilds polygons with holes whose rings are all simple: counter-clockwise loops are shells,
-// clockwise loops are holes of the smallest shell that contains them (tested at an edge midpoint,
-// strictly inside because loops share no edge; the smallest, since an island's shell lies inside
-// a hole of a larger shell).
+// Rebuilds polygons with holes whose rings are all simple from closed boundary walks (interior
+// on the left): counter-clockwise loops are shells, clockwise loops are holes of the smallest
+// shell that contains them (tested at an edge midpoint, strictly inside because loops share no
+// edge; the smallest, since an island's shell lies inside a hole of a larger shell).
 inline std::vector<cgal::polygon_with_holes> with_simple_rings(
-    const std::vector<cgal::polygon_with_holes>& pieces) {
+    const std::vector<cgal::polygon>& walks) {
   std::vector<cgal::polygon> shells, holes;
-  auto sort_loops = [&](const cgal::polygon& ring) {
-    for (auto& loop : simple_loops(ring))
+  for (const cgal::polygon& walk : walks)
+    for (auto& loop : simple_loops(walk))
       (loop.is_counterclockwise_oriented() ? shells : holes).push_back(std::move(loop));
-  };
-  for (const auto& piece : pieces) {
-    sort_loops(piece.outer_boundary());
-    for (auto h = piece.holes_begin(); h != piece.holes_end(); ++h) sort_loops(*h);
-  }
   std::vector<std::vector<cgal::polygon>> holes_of(shells.size());
   for (auto& hole : holes) {
     const auto a = hole.vertex(0), b = hole.vertex(1);
@@ -203,6 +198,112 @@ inline std::vector<cgal::polygon_with_holes> with_simple_rings(
   for (std::size_t i = 0; i < shells.size(); ++i)
     out.emplace_back(shells[i], holes_of[i].begin(), holes_of[i].end());
   return out;
+}
+
+// The boundary of the union of axis-parallel polygons with pairwise disjoint interiors (the
+// strips' uncovered parts), as closed walks with the interior on the left, without a Boolean
+// operation: CGAL's aggregated join of the parts grew much faster than linearly once they were
+// one large region (0.98 s at 4 * 10^4 vertices, 7.3 s at 10^5; a pairwise join was slower
+// still). Where two parts meet along a line, one's edge runs up (or east) and the other's down
+// (or west) over the shared stretch, with interior on both sides: that stretch is no boundary.
+// So on each line the directions of the edges on it are summed along it (each point is covered
+// by at most one edge of each direction, the interiors being disjoint), and the stretches whose
+// sum is not 0 are the union's boundary there, merged into maximal edges. Those edges form a
+// graph with as many edges in as out at every vertex (two of each where parts touch at a
+// corner), so a walk along unused edges always closes; at a corner contact it may take either
+// edge, since simple_loops splits every walk at its repeated vertices. O(E log E), exact.
+struct axis_edge {
+  cgal::number line, from, to;  // on x = line (vertical) or y = line; from -> to along it
+};
+
+inline void add_ring_edges(const cgal::polygon& ring, std::vector<axis_edge>& vertical,
+                           std::vector<axis_edge>& horizontal) {
+  const std::size_t m = ring.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    const cgal::point& a = ring.vertex(static_cast<int>(i));
+    const cgal::point& b = ring.vertex(static_cast<int>((i + 1) % m));
+    if (a.x() == b.x()) {
+      if (a.y() != b.y()) vertical.push_back({a.x(), a.y(), b.y()});
+    } else {
+      horizontal.push_back({a.y(), a.x(), b.x()});
+    }
+  }
+}
+
+// The stretches of each line whose summed direction is not 0, merged, as directed edges.
+inline std::vector<axis_edge> boundary_stretches(std::vector<axis_edge> edges) {
+  struct change {
+    const cgal::number* line;
+    const cgal::number* at;
+    int delta;
+  };
+  std::vector<change> changes;
+  changes.reserve(2 * edges.size());
+  for (const axis_edge& e : edges) {
+    const int up = e.from < e.to ? 1 : -1;
+    changes.push_back({&e.line, up > 0 ? &e.from : &e.to, up});
+    changes.push_back({&e.line, up > 0 ? &e.to : &e.from, -up});
+  }
+  std::sort(changes.begin(), changes.end(), [](const change& a, const change& b) {
+    return *a.line < *b.line || (*a.line == *b.line && *a.at < *b.at);
+  });
+  std::vector<axis_edge> out;
+  std::size_t i = 0;
+  while (i < changes.size()) {  // one line at a time
+    const cgal::number& line = *changes[i].line;
+    int sum = 0, open_sum = 0;
+    const cgal::number* open_at = nullptr;
+    for (; i < changes.size() && *changes[i].line == line;) {
+      const cgal::number& at = *changes[i].at;
+      for (; i < changes.size() && *changes[i].line == line && *changes[i].at == at; ++i)
+        sum += changes[i].delta;
+      if (sum == open_sum) continue;  // the stretch goes on (or none was open)
+      if (open_sum != 0) out.push_back(open_sum > 0 ? axis_edge{line, *open_at, at}
+                                                    : axis_edge{line, at, *open_at});
+      open_sum = sum;
+      open_at = &at;
+    }
+  }
+  return out;
+}
+
+inline std::vector<cgal::polygon> union_boundary(
+    const std::vector<cgal::polygon_with_holes>& parts) {
+  std::vector<axis_edge> vertical, horizontal;
+  for (const auto& part : parts) {
+    add_ring_edges(part.outer_boundary(), vertical, horizontal);
+    for (auto h = part.holes_begin(); h != part.holes_end(); ++h)
+      add_ring_edges(*h, vertical, horizontal);
+  }
+  struct directed {
+    cgal::point from, to;
+  };
+  std::vector<directed> edges;
+  for (const axis_edge& e : boundary_stretches(std::move(vertical)))
+    edges.push_back({cgal::point(e.line, e.from), cgal::point(e.line, e.to)});
+  for (const axis_edge& e : boundary_stretches(std::move(horizontal)))
+    edges.push_back({cgal::point(e.from, e.line), cgal::point(e.to, e.line)});
+  std::multimap<cgal::point, std::size_t, less_xy> leaving;  // unused edges by start
+  for (std::size_t k = 0; k < edges.size(); ++k) leaving.emplace(edges[k].from, k);
+  std::vector<cgal::polygon> walks;
+  while (!leaving.empty()) {
+    const auto first = leaving.begin();
+    const cgal::point start = first->first;
+    std::size_t k = first->second;
+    leaving.erase(first);
+    cgal::polygon walk;
+    walk.push_back(start);
+    for (cgal::point at = edges[k].to; !(at == start);) {
+      walk.push_back(at);
+      const auto next = leaving.find(at);  // present: every vertex has an unused edge out
+      k = next->second;
+      leaving.erase(next);
+      at = edges[k].to;
+    }
+    poll_interrupt(walk.size());
+    walks.push_back(std::move(walk));
+  }
+  return walks;
 }
 
 // A point in the interior of the uncovered region, off every polygon, route and region
@@ -241,8 +342,8 @@ inline cgal::point interior_witness(const cgal::polygon_with_holes& piece,
 // every strip is full. CGAL's aggregated join of many adjacent rectangles grows much faster than
 // linearly (50k rectangles: 42 s; 5k: 0.4 s), so one global join would not scale; strips of a
 // bounded number of cells keep the total near-linear. Only a strip that is not full pays for the
-// difference P minus the seen set; the uncovered pieces of all strips are finally joined so that
-// the reported region does not carry the strip cuts.
+// difference P minus the seen set; the uncovered pieces of all strips are finally glued along
+// the strip cuts (detail::union_boundary), so that the reported region does not carry them.
 inline coverage verify(const polygon& p, const std::vector<point>& route, visibility model,
                        std::size_t cells_per_strip = 64) {
   const seen_region seen(p, route, model);
@@ -277,11 +378,7 @@ inline coverage verify(const polygon& p, const std::vector<point>& route, visibi
   }
   out.covers = uncovered_parts.empty();
   if (!out.covers) {
-    cgal::polygon_set uncovered;
-    uncovered.join(uncovered_parts.begin(), uncovered_parts.end());
-    std::vector<cgal::polygon_with_holes> pieces;
-    uncovered.polygons_with_holes(std::back_inserter(pieces));
-    out.uncovered = detail::with_simple_rings(pieces);
+    out.uncovered = detail::with_simple_rings(detail::union_boundary(uncovered_parts));
     detail::exact_number area = 0;
     for (const auto& piece : out.uncovered) area += detail::exact_area_of(piece);
     out.uncovered_area = cgal::number(area);

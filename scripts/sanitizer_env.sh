@@ -27,7 +27,7 @@ configure_sanitizer_build() {
      ! grep -q "^CMAKE_CXX_COMPILER:.*clang++" build/asan/CMakeCache.txt; then
     rm -rf build/asan
   fi
-  cmake -S . -B build/asan -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug \
+  cmake -S . -B build/asan -G Ninja -Wno-dev -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug \
     -DCMAKE_CXX_FLAGS="$SANITIZE_FLAGS" -DORTHOWATCH_FUZZ=ON -DORTHOWATCH_FUZZ_MUTATIONS=0 \
     -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE >/dev/null
 }

@@ -34,14 +34,17 @@ def _uses_a_wide_fixture(item: pytest.Item) -> bool:
                for name, defs in info.name2fixturedefs.items() if name != "request")
 
 
+def _module_of(item: pytest.Item) -> str:
+    return str(item.path)  # every kind of item has one; a doctest item has no .module
+
+
 def split(items: list[pytest.Item], k: int, n: int) -> tuple[list[pytest.Item], list[pytest.Item]]:
     """The items of shard k of n, and the others."""
-    whole = sorted({item.module.__name__ for item in items
-                    if item.module is not None and _uses_a_wide_fixture(item)})
+    whole = sorted({_module_of(item) for item in items if _uses_a_wide_fixture(item)})
     keep, drop = [], []
     dealt = 0
     for item in items:
-        module = item.module.__name__ if item.module is not None else ""
+        module = _module_of(item)
         if module in whole:
             shard = whole.index(module) % n
         else:

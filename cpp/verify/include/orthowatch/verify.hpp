@@ -15,6 +15,7 @@
 #include <CGAL/Polygon_with_holes_2.h>
 
 #include <algorithm>
+#include <cassert>
 #include <map>
 #include <utility>
 #include <optional>
@@ -296,6 +297,8 @@ inline std::vector<cgal::polygon> union_boundary(
     for (cgal::point at = edges[k].to; !(at == start);) {
       walk.push_back(at);
       const auto next = leaving.find(at);  // present: every vertex has an unused edge out
+      assert(next != leaving.end());
+      if (next == leaving.end()) break;  // never (see above); no undefined behaviour if it did
       k = next->second;
       leaving.erase(next);
       at = edges[k].to;
@@ -379,8 +382,8 @@ inline coverage verify(const polygon& p, const std::vector<point>& route, visibi
   out.covers = uncovered_parts.empty();
   if (!out.covers) {
     out.uncovered = detail::with_simple_rings(detail::union_boundary(uncovered_parts));
-    detail::exact_number area = 0;
-    for (const auto& piece : out.uncovered) area += detail::exact_area_of(piece);
+    detail::exact_number area = 0;  // the strips' parts: exact, whatever the gluing does
+    for (const auto& part : uncovered_parts) area += detail::exact_area_of(part);
     out.uncovered_area = cgal::number(area);
     std::vector<cgal::number> xs, ys;
     for (std::size_t k = 0; k < p.ring_count(); ++k) {

@@ -193,6 +193,12 @@ def _checked_max_steps(max_steps: Optional[int], algorithm: str) -> Optional[int
     return int(max_steps)
 
 
+def _shown(value: Any) -> str:
+    """repr, shortened for the integers of hundreds of digits that hostile input brings."""
+    text = repr(value)
+    return text if len(text) <= 40 else f"{text[:12]}...({len(text)} characters)"
+
+
 def _checked_time_limit(time_limit: Optional[float], algorithm: str) -> Optional[float]:
     if time_limit is None:
         return None
@@ -202,9 +208,12 @@ def _checked_time_limit(time_limit: Optional[float], algorithm: str) -> Optional
     if isinstance(time_limit, bool) or not isinstance(time_limit, (int, float, np.integer,
                                                                   np.floating)):
         raise InvalidArgumentError(f"time_limit must be a number of seconds, got {time_limit!r}")
-    seconds = float(time_limit)
+    try:
+        seconds = float(time_limit)
+    except OverflowError:  # an int beyond the doubles: as long as infinity (no limit), or < 0
+        seconds = float("inf") if time_limit > 0 else float("-inf")
     if not seconds > 0 or seconds != seconds:
-        raise InvalidArgumentError(f"time_limit must be positive, got {time_limit!r}")
+        raise InvalidArgumentError(f"time_limit must be positive, got {_shown(time_limit)}")
     return seconds
 
 
@@ -447,7 +456,9 @@ def eroded(polygon: PolygonLike, clearance: float) -> List[Dict[str, Any]]:
     if isinstance(clearance, bool) or not isinstance(clearance, (int, float, np.integer,
                                                                 np.floating)):
         raise InvalidArgumentError(f"clearance must be a number, got {clearance!r}")
-    pieces = _core.eroded(outer, holes, float(clearance))
+    # exactly, or refused (an int beyond the doubles, say); the core refuses < 0 and NaN
+    r = float(exact_float64(np.asarray([clearance], dtype=object))[0])
+    pieces = _core.eroded(outer, holes, r)
     return [{"vertices": rings[0], "holes": list(rings[1:])} for rings in pieces]
 
 

@@ -14,6 +14,7 @@ unless ``min_obstacle_area`` fills small obstacles on purpose.
 
 from __future__ import annotations
 
+import collections.abc
 import math
 from dataclasses import dataclass
 from fractions import Fraction
@@ -179,7 +180,11 @@ def _checked_resolution(resolution: Any) -> float:
 
 
 def _pair(value: Any, what: str) -> Tuple[Any, Any]:
-    if isinstance(value, (str, bytes)) or not hasattr(value, "__len__") or len(value) != 2:
+    # a sequence or a 1-D array of two; a mapping or a set has a length but no order
+    is_pair = (isinstance(value, np.ndarray) and value.shape == (2,)) or (
+        isinstance(value, collections.abc.Sequence) and not isinstance(value, (str, bytes))
+        and len(value) == 2)
+    if not is_pair:
         raise InvalidArgumentError(f"{what} must be a point (x, y), got {value!r}")
     return value[0], value[1]
 

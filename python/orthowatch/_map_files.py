@@ -31,7 +31,7 @@ from ._grid import GridPolygon, from_occupancy_grid
 from ._map_align import dominant_angle, _aligned_cells, _snapped
 from ._map_image import read_free_cells
 from ._map_simplify import _simplified, _vertex_count
-from ._map_yaml import MapYaml, PathLike
+from ._map_yaml import DEFAULT_MAX_BYTES, MapYaml, PathLike
 
 __all__ = ["read_map"]
 
@@ -76,7 +76,7 @@ def _checked_start(start: Optional[Sequence[float]]) -> Optional[Tuple[float, fl
 
 def read_map(path: PathLike, *, align: Align = None, simplify: Optional[float] = None,
              start: Optional[Sequence[float]] = None, min_free_area: float = 0.0,
-             min_obstacle_area: float = 0.0) -> GridPolygon:
+             min_obstacle_area: float = 0.0, max_bytes: int = DEFAULT_MAX_BYTES) -> GridPolygon:
     """A ROS map_server map (YAML file and image) as an exact orthogonal polygon with holes.
 
     The YAML file's ``image`` (relative to the YAML file's folder) is read: PGM (P5 with 8- or
@@ -118,6 +118,9 @@ def read_map(path: PathLike, *, align: Align = None, simplify: Optional[float] =
     min_free_area, min_obstacle_area : float
         Free specks and obstacles smaller than these areas (square metres) are dropped, as
         :func:`orthowatch.from_occupancy_grid` does.
+    max_bytes : int
+        The YAML file and the image are each refused past this size (default 2**30, 1 GiB), so
+        that an image path such as /dev/zero cannot fill the memory. They are read in chunks.
 
     Returns
     -------
@@ -133,7 +136,7 @@ def read_map(path: PathLike, *, align: Align = None, simplify: Optional[float] =
         Naming the file and the defect: a missing, empty or unreadable file, a YAML file that
         is not the flat map_server format, an unknown, missing or invalid key (non-positive
         resolution, thresholds outside [0, 1] or free_thresh > occupied_thresh, an unknown
-        mode, raw with negate), a missing image, an image that is neither PGM nor readable by
+        mode, raw with negate), a missing image, a file larger than ``max_bytes``, an image that is neither PGM nor readable by
         Pillow, a truncated or malformed PGM, a map with no free cell; a bad option.
     MissingDependencyError
         The image is not a PGM and Pillow is not installed (``pip install orthowatch[maps]``).
@@ -168,7 +171,9 @@ def read_map(path: PathLike, *, align: Align = None, simplify: Optional[float] =
     if align not in (None, "auto"):
         raise InvalidArgumentError(f"align must be None or 'auto', got {align!r}")
     map_start = _checked_start(start)
-    free, meta = read_free_cells(path)
+    if isinstance(max_bytes, bool) or not isinstance(max_bytes, int) or max_bytes < 0:
+        raise InvalidArgumentError(f"max_bytes must be a whole number of bytes, got {max_bytes!r}")
+    free, meta = read_free_cells(path, max_bytes)
     if not free.any():
         raise InvalidArgumentError(f"{meta.image}: the map has no free cell")
     free, origin, angle = _planning_grid(free, meta, align)

@@ -11,7 +11,7 @@ from typing import Any, List, Tuple
 import numpy as np
 
 from ._errors import InvalidArgumentError, MissingDependencyError
-from ._map_yaml import MapYaml, PathLike, read_map_yaml, _read_bytes
+from ._map_yaml import DEFAULT_MAX_BYTES, MapYaml, PathLike, read_map_yaml, _read_bytes
 
 
 # ---------------------------------------------------------------------------------------------
@@ -162,9 +162,9 @@ def _pillow_pixels(image: Any, where: str) -> _Image:
                                "RGBA expected)")
 
 
-def _read_image(path: Path) -> _Image:
+def _read_image(path: Path, max_bytes: int) -> _Image:
     where = str(path)
-    data = _read_bytes(path, "image file")
+    data = _read_bytes(path, "image file", max_bytes)
     if not data:
         raise InvalidArgumentError(f"image file {where!r} is empty")
     if data[:2] in _PGM_MAGIC:
@@ -322,9 +322,10 @@ def _free_pixels(image: _Image, meta: MapYaml) -> np.ndarray:
     return _classified(image, meta)[::-1]
 
 
-def read_free_cells(path: PathLike) -> Tuple[np.ndarray, MapYaml]:
+def read_free_cells(path: PathLike,
+                    max_bytes: int = DEFAULT_MAX_BYTES) -> Tuple[np.ndarray, MapYaml]:
     """The map's free cells as a bool array in the grid convention of
     :func:`orthowatch.from_occupancy_grid` (row i at y = origin_y + i * resolution), and the
-    checked YAML contents."""
-    meta = read_map_yaml(path)
-    return _free_pixels(_read_image(meta.image), meta), meta
+    checked YAML contents. Each file is refused past max_bytes."""
+    meta = read_map_yaml(path, max_bytes)
+    return _free_pixels(_read_image(meta.image, max_bytes), meta), meta

@@ -249,9 +249,36 @@ def _mode(entries: Dict[str, Tuple[_Value, int]], where: str) -> MapMode:
     return cast(MapMode, value.value)
 
 
-def _read_bytes(path: Path, what: str) -> bytes:
+# The default size limit of a map's files (read_map's max_bytes): far above any real map (a
+# 16-bit 10,000 x 10,000 PGM is 200 MB), and below what /dev/zero would fill.
+DEFAULT_MAX_BYTES = 2**30
+_CHUNK = 1 << 20
+
+
+def _read_limited(path: Path, what: str, limit: int) -> bytes:
+    """The file's bytes, read in chunks and refused as soon as they pass `limit`."""
+    chunks: List[bytes] = []
+    size = 0
+    with open(path, "rb") as f:
+        while True:
+            chunk = f.read(_CHUNK)
+            if not chunk:
+                return b"".join(chunks)
+            size += len(chunk)
+            if size > limit:
+                raise InvalidArgumentError(
+                    f"{what} {str(path)!r} is larger than the input limit of {limit:,} bytes "
+                    "(max_bytes; --max-input-mb on the command line)")
+            chunks.append(chunk)
+
+
+def _read_bytes(path: Path, what: str, limit: int = DEFAULT_MAX_BYTES) -> bytes:
+    if "\0" in str(path):
+        raise InvalidArgumentError(f"{what} {str(path)!r} is not a path: it holds a NUL byte")
     try:
-        return path.read_bytes()
+        return _read_limited(path, what, limit)
+    except MemoryError:
+        raise InvalidArgumentError(f"{what} {str(path)!r} cannot be read: out of memory") from None
     except FileNotFoundError:
         raise InvalidArgumentError(f"{what} {str(path)!r} does not exist") from None
     except IsADirectoryError:
@@ -261,14 +288,14 @@ def _read_bytes(path: Path, what: str) -> bytes:
                                    f"{error.strerror or error}") from None
 
 
-def read_map_yaml(path: PathLike) -> MapYaml:
+def read_map_yaml(path: PathLike, max_bytes: int = DEFAULT_MAX_BYTES) -> MapYaml:
     """Reads and checks a map_server YAML file (the keys ``image``, ``resolution``,
     ``origin``, ``negate``, ``occupied_thresh``, ``free_thresh`` and optionally ``mode``; every
     one of them checked, an unknown or missing key named). The image's path is resolved
     against the YAML file's folder, as both map servers do; it is not opened here."""
     yaml_path = Path(path)
     where = str(yaml_path)
-    data = _read_bytes(yaml_path, "map file")
+    data = _read_bytes(yaml_path, "map file", max_bytes)
     if not data.strip():
         raise InvalidArgumentError(f"map file {where!r} is empty")
     try:

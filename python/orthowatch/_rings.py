@@ -37,6 +37,8 @@ def _exact_from_objects(arr: np.ndarray) -> np.ndarray:
     for i, value in enumerate(arr.reshape(-1)):
         if isinstance(value, (bool, np.bool_)):
             raise InvalidArgumentError(f"coordinate {value!r} is a boolean, not a number")
+        if isinstance(value, np.integer):  # numpy would compare it with the float in float64
+            value = int(value)
         try:
             as_float = float(value)
         except (TypeError, ValueError, OverflowError):

@@ -85,8 +85,8 @@ its input. A progress bar (and at the end a count of the files solved and failed
 stderr when stderr is a terminal; otherwise nothing goes to stderr but an error that stops the
 whole batch.
 
-Input files are read up to a size limit, 256 MiB by default (``--max-input-mb``); a larger one
-is refused before it is parsed.
+Input files are read up to a size limit, 256 MiB by default (``--max-input-mb``), each file of a
+map (its YAML file and its image) included; a larger one is refused before it is parsed.
 
 Exit status: 0 on success (``verify`` without ``--check``: whether or not the route covers);
 1 from ``verify --check`` when the route does not cover (or its footprint leaves the polygon); 2 on bad input, a bad command line or
@@ -100,6 +100,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import math
 import os
 import sys
 from pathlib import Path
@@ -279,8 +280,24 @@ def _add_format(cmd: argparse.ArgumentParser, formats: Tuple[str, ...]) -> None:
     cmd.add_argument("--json", action="store_true", help="the same as --format json")
 
 
+def _input_limit_mb(text: str) -> float:
+    """--max-input-mb: a finite positive number (argparse turns the error into one line)."""
+    try:
+        mb = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not (mb > 0 and math.isfinite(mb)):
+        raise argparse.ArgumentTypeError(f"must be a finite positive number of MiB, got {text}")
+    return mb
+
+
+def _input_limit_bytes(args: argparse.Namespace) -> int:
+    return int(args.max_input_mb * 2**20)
+
+
 def _add_input_limit(cmd: argparse.ArgumentParser) -> None:
-    cmd.add_argument("--max-input-mb", type=float, default=DEFAULT_MAX_INPUT_MB, metavar="MB",
+    cmd.add_argument("--max-input-mb", type=_input_limit_mb, default=DEFAULT_MAX_INPUT_MB,
+                     metavar="MB",
                      help="refuse input files larger than this many MiB (default: "
                      "%(default)s)")
 
@@ -312,9 +329,9 @@ def _read_bytes(path: str, limit: int) -> bytes:
             chunks.append(chunk)
 
 
-def _read_text(path: str, limit_mb: float) -> str:
+def _read_text(path: str, args: argparse.Namespace) -> str:
     try:
-        return _read_bytes(path, int(limit_mb * 2**20)).decode("utf-8")
+        return _read_bytes(path, _input_limit_bytes(args)).decode("utf-8")
     except OSError as exc:
         raise _InputError(f"cannot read {path}: {exc.strerror or exc}") from None
     except UnicodeDecodeError:
@@ -336,10 +353,6 @@ def _parse_json(path: str, text: str) -> Any:
         raise _InputError(f"{path}: out of memory while parsing") from None
 
 
-def _read_json(path: str, limit_mb: float = DEFAULT_MAX_INPUT_MB) -> Any:
-    return _parse_json(path, _read_text(path, limit_mb))
-
-
 def _json_object(path: str, text: str, what: str) -> Dict[str, Any]:
     data = _parse_json(path, text)
     if not isinstance(data, dict):
@@ -359,15 +372,15 @@ def _extension(path: str) -> str:
 
 
 def _json_polygon(path: str, args: argparse.Namespace) -> Any:
-    return _json_object(path, _read_text(path, args.max_input_mb), "'vertices'")
+    return _json_object(path, _read_text(path, args), "'vertices'")
 
 
 def _wkt_polygon(path: str, args: argparse.Namespace) -> Any:
-    return _wkt(path, _read_text(path, args.max_input_mb), polygon_from_wkt)
+    return _wkt(path, _read_text(path, args), polygon_from_wkt)
 
 
 def _sniffed_polygon(path: str, args: argparse.Namespace) -> Any:
-    text = _read_text(path, args.max_input_mb)
+    text = _read_text(path, args)
     if looks_like_wkt(text):
         return _wkt(path, text, polygon_from_wkt)
     return _json_object(path, text, "'vertices'")
@@ -383,7 +396,8 @@ def _map_polygon(path: str, args: argparse.Namespace) -> GridPolygon:
     align = getattr(args, "align", "none")
     return read_map(path, align="auto" if align == "auto" else None, simplify=args.simplify,
                     start=getattr(args, "start", None), min_free_area=args.min_free_area,
-                    min_obstacle_area=args.min_obstacle_area)
+                    min_obstacle_area=args.min_obstacle_area,
+                    max_bytes=_input_limit_bytes(args))
 
 
 _POLYGON_LOADERS: Dict[str, Callable[[str, argparse.Namespace], Any]] = {
@@ -402,7 +416,7 @@ def _load_polygon(path: str, args: argparse.Namespace) -> Any:
 
 def _load_route(path: str, args: argparse.Namespace) -> Any:
     """The route in the route file at `path` ('-': stdin), in a form verify takes."""
-    text = _read_text(path, args.max_input_mb)
+    text = _read_text(path, args)
     if _extension(path) == ".wkt" or (_extension(path) not in (".json", ".geojson")
                                       and looks_like_wkt(text)):
         return _wkt(path, text, route_from_wkt)

@@ -8,7 +8,7 @@ from typing import Any, Dict, List, Literal, Mapping, Optional, Sequence, Tuple,
 import numpy as np
 
 from . import _core
-from ._errors import InvalidArgumentError, InvalidStartError
+from ._errors import InvalidArgumentError, InvalidStartError, shown
 from ._rings import as_rings, exact_float64
 
 VISIBILITY_MODELS = ("rect", "axis")
@@ -193,12 +193,6 @@ def _checked_max_steps(max_steps: Optional[int], algorithm: str) -> Optional[int
     return int(max_steps)
 
 
-def _shown(value: Any) -> str:
-    """repr, shortened for the integers of hundreds of digits that hostile input brings."""
-    text = repr(value)
-    return text if len(text) <= 40 else f"{text[:12]}...({len(text)} characters)"
-
-
 def _checked_time_limit(time_limit: Optional[float], algorithm: str) -> Optional[float]:
     if time_limit is None:
         return None
@@ -213,7 +207,7 @@ def _checked_time_limit(time_limit: Optional[float], algorithm: str) -> Optional
     except OverflowError:  # an int beyond the doubles: as long as infinity (no limit), or < 0
         seconds = float("inf") if time_limit > 0 else float("-inf")
     if not seconds > 0 or seconds != seconds:
-        raise InvalidArgumentError(f"time_limit must be positive, got {_shown(time_limit)}")
+        raise InvalidArgumentError(f"time_limit must be positive, got {shown(time_limit)}")
     return seconds
 
 

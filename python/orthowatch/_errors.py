@@ -103,3 +103,10 @@ __all__ = [
     "InvalidArgumentError",
     "StepLimitError",
 ]
+
+
+def shown(value: object) -> str:
+    """repr for an error message, shortened for the integers of hundreds of digits that hostile
+    input brings."""
+    text = repr(value)
+    return text if len(text) <= 40 else f"{text[:12]}...({len(text)} characters)"

@@ -25,6 +25,7 @@ import numpy as np
 from . import _core
 from ._api import PolygonLike, Route
 from ._errors import InvalidArgumentError, InvalidPolygonError, InvalidRouteError
+from ._grid import GridPolygon
 from ._rings import as_rings
 from ._verify_api import Coverage, RouteLike, as_route_array
 
@@ -317,7 +318,10 @@ def _waypoints(route: RouteLike, map_frame: Any) -> List[Tuple[float, float, flo
     plus its angle (wrapped into (-pi, pi])."""
     points = route_points(route)
     heads = headings(points)
-    if map_frame is None or getattr(map_frame, "angle", 0.0) == 0.0:
+    if map_frame is not None and not isinstance(map_frame, GridPolygon):
+        raise InvalidArgumentError(f"map_frame must be a GridPolygon (from read_map or "
+                                   f"from_occupancy_grid) or None, got {type(map_frame).__name__}")
+    if map_frame is None or map_frame.angle == 0.0:
         return [(float(x), float(y), h) for (x, y), h in zip(points, heads)]
     turn = math.radians(float(map_frame.angle))
     turned = map_frame.to_map_frame(points)

@@ -22,11 +22,12 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 from typing import Literal, Optional, Sequence, Tuple
 
 import numpy as np
 
-from ._errors import InvalidArgumentError
+from ._errors import InvalidArgumentError, shown
 from ._grid import GridPolygon, from_occupancy_grid
 from ._map_align import dominant_angle, _aligned_cells, _snapped
 from ._map_image import read_free_cells
@@ -57,9 +58,14 @@ def _checked_length(simplify: Optional[float]) -> Optional[float]:
                                                                  np.floating)):
         raise InvalidArgumentError(f"simplify must be a length in metres or None, got "
                                    f"{simplify!r}")
-    if not (math.isfinite(float(simplify)) and float(simplify) > 0):
-        raise InvalidArgumentError(f"simplify must be a positive length, got {simplify!r}")
-    return float(simplify)
+    try:
+        length = float(simplify)
+    except OverflowError:  # an int beyond the doubles
+        length = math.inf
+    if not (math.isfinite(length) and length > 0):
+        raise InvalidArgumentError(f"simplify must be a finite positive length, got "
+                                   f"{shown(simplify)}")
+    return length
 
 
 def _checked_start(start: Optional[Sequence[float]]) -> Optional[Tuple[float, float]]:
@@ -68,9 +74,11 @@ def _checked_start(start: Optional[Sequence[float]]) -> Optional[Tuple[float, fl
     try:
         x, y = (float(v) for v in start)
     except (TypeError, ValueError):
-        raise InvalidArgumentError(f"start must be a point (x, y), got {start!r}") from None
+        raise InvalidArgumentError(f"start must be a point (x, y), got {shown(start)}") from None
+    except OverflowError:  # an int beyond the doubles
+        raise InvalidArgumentError(f"start must be finite, got {shown(start)}") from None
     if not (math.isfinite(x) and math.isfinite(y)):
-        raise InvalidArgumentError(f"start must be finite, got {start!r}")
+        raise InvalidArgumentError(f"start must be finite, got {shown(start)}")
     return x, y
 
 
@@ -167,6 +175,9 @@ def read_map(path: PathLike, *, align: Align = None, simplify: Optional[float] =
     >>> orthowatch.verify(plan, route).covers, plan.angle
     (True, 0.0)
     """
+    if not isinstance(path, (str, os.PathLike)):
+        raise InvalidArgumentError(f"path must be a file name (str or os.PathLike), got "
+                                   f"{type(path).__name__}")
     length = _checked_length(simplify)
     if align not in (None, "auto"):
         raise InvalidArgumentError(f"align must be None or 'auto', got {align!r}")

@@ -162,7 +162,7 @@ def _pillow_pixels(image: Any, where: str) -> _Image:
                                "RGBA expected)")
 
 
-def _read_image(path: Path, max_bytes: int) -> _Image:
+def _read_image(path: Path, max_bytes: int = DEFAULT_MAX_BYTES) -> _Image:
     where = str(path)
     data = _read_bytes(path, "image file", max_bytes)
     if not data:

@@ -12,6 +12,7 @@ from typing import Dict, List, Literal, Optional, Tuple, Union, cast
 import numpy as np
 
 from ._errors import InvalidArgumentError
+from ._read_limited import read_limited
 
 
 MapMode = Literal["trinary", "scale", "raw"]
@@ -252,24 +253,16 @@ def _mode(entries: Dict[str, Tuple[_Value, int]], where: str) -> MapMode:
 # The default size limit of a map's files (read_map's max_bytes): far above any real map (a
 # 16-bit 10,000 x 10,000 PGM is 200 MB), and below what /dev/zero would fill.
 DEFAULT_MAX_BYTES = 2**30
-_CHUNK = 1 << 20
 
 
 def _read_limited(path: Path, what: str, limit: int) -> bytes:
-    """The file's bytes, read in chunks and refused as soon as they pass `limit`."""
-    chunks: List[bytes] = []
-    size = 0
     with open(path, "rb") as f:
-        while True:
-            chunk = f.read(_CHUNK)
-            if not chunk:
-                return b"".join(chunks)
-            size += len(chunk)
-            if size > limit:
-                raise InvalidArgumentError(
-                    f"{what} {str(path)!r} is larger than the input limit of {limit:,} bytes "
-                    "(max_bytes; --max-input-mb on the command line)")
-            chunks.append(chunk)
+        data = read_limited(f, limit)
+    if data is None:
+        raise InvalidArgumentError(
+            f"{what} {str(path)!r} is larger than the input limit of {limit:,} bytes "
+            "(max_bytes; --max-input-mb on the command line)")
+    return data
 
 
 def _read_bytes(path: Path, what: str, limit: int = DEFAULT_MAX_BYTES) -> bytes:

@@ -117,6 +117,7 @@ from ._formats import (coordinate_number, exact_length, exact_number, looks_like
                        to_ros_path)
 from ._grid import GridPolygon
 from ._map_files import read_map
+from ._read_limited import read_limited
 from ._svg import to_svg
 from ._verify_api import Coverage, as_route_array, verify
 
@@ -125,7 +126,6 @@ EXIT_BAD_INPUT = 2
 EXIT_INTERRUPTED = 130  # 128 + SIGINT, as shells report it
 DEFAULT_MAX_INPUT_MB = 256
 DEFAULT_FRAME_ID = "map"
-_CHUNK = 1 << 20
 
 SOLVE_FORMATS = ("text", "json", "geojson", "csv", "wkt", "ros-path")
 VERIFY_FORMATS = ("text", "json", "geojson")
@@ -315,18 +315,12 @@ def _output_format(args: argparse.Namespace) -> str:
 
 def _read_bytes(path: str, limit: int) -> bytes:
     """The file's bytes, read in chunks and refused as soon as they pass `limit`."""
-    chunks: List[bytes] = []
-    size = 0
     with (os.fdopen(os.dup(sys.stdin.fileno()), "rb") if path == "-" else open(path, "rb")) as f:
-        while True:
-            chunk = f.read(_CHUNK)
-            if not chunk:
-                return b"".join(chunks)
-            size += len(chunk)
-            if size > limit:
-                raise _InputError(f"{path} is larger than the input limit of {limit / 2**20:g} "
-                                  "MiB (--max-input-mb)")
-            chunks.append(chunk)
+        data = read_limited(f, limit)
+    if data is None:
+        raise _InputError(f"{path} is larger than the input limit of {limit / 2**20:g} "
+                          "MiB (--max-input-mb)")
+    return data
 
 
 def _read_text(path: str, args: argparse.Namespace) -> str:

@@ -28,6 +28,11 @@ def seeds(sample: int, full: int) -> range:
     return range(full if FULL else sample)
 
 
+def examples(sample: int) -> int:
+    """max_examples of a Hypothesis property: ``sample`` in CI, 20 times that in the full run."""
+    return sample * 20 if FULL else sample
+
+
 def small_polygon(seed: int, max_slabs: int = 8) -> np.ndarray:
     """A varied x-monotone polygon with 1..max_slabs slabs, deterministic in the seed."""
     slabs = 1 + seed % max_slabs

@@ -3,7 +3,7 @@
 # the one build folder both use, build/asan.
 # clang rather than gcc for one reason: its compile-time ignore list (cgal_vptr.ignorelist)
 # keeps the vptr check out of CGAL's own headers, where gcc could only suppress the reports at
-# run time, symbolising a stack for each, which made CGAL code a hundred times slower.
+# run time, symbolising a stack for each, which made the fuzz target thirty times slower.
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 if ! command -v clang++ >/dev/null 2>&1 ||
@@ -27,7 +27,7 @@ configure_sanitizer_build() {
      ! grep -q "^CMAKE_CXX_COMPILER:.*clang++" build/asan/CMakeCache.txt; then
     rm -rf build/asan
   fi
-  cmake -S . -B build/asan -G Ninja -Wno-dev -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug \
+  cmake -S . -B build/asan -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug \
     -DCMAKE_CXX_FLAGS="$SANITIZE_FLAGS" -DORTHOWATCH_FUZZ=ON -DORTHOWATCH_FUZZ_MUTATIONS=0 \
     -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE >/dev/null
 }

@@ -144,8 +144,9 @@ def read_map(path: PathLike, *, align: Align = None, simplify: Optional[float] =
         Naming the file and the defect: a missing, empty or unreadable file, a YAML file that
         is not the flat map_server format, an unknown, missing or invalid key (non-positive
         resolution, thresholds outside [0, 1] or free_thresh > occupied_thresh, an unknown
-        mode, raw with negate), a missing image, a file larger than ``max_bytes``, an image that is neither PGM nor readable by
-        Pillow, a truncated or malformed PGM, a map with no free cell; a bad option.
+        mode, raw with negate), a missing image, a file larger than ``max_bytes``, an image
+        that is neither PGM nor readable by Pillow, a truncated or malformed PGM, a map with
+        no free cell; a bad option.
     MissingDependencyError
         The image is not a PGM and Pillow is not installed (``pip install orthowatch[maps]``).
     InvalidStartError

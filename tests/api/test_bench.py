@@ -17,7 +17,8 @@ def test_bench_prints_a_row_per_size():
     for row in rows:
         assert len(row) == 11
         cpp, python, ref, numpy_sum = (float(v) for v in row[1:5])
-        assert cpp > 0 and python >= cpp and ref > 0 and numpy_sum > 0
+        # (cpp and python come from separate runs: on a loaded machine either may be larger)
+        assert cpp > 0 and python > 0 and ref > 0 and numpy_sum > 0
         copy, copy_share = float(row[9]), float(row[10])
         assert copy > 0 and 0 <= copy_share <= 100
 

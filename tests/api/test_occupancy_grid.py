@@ -393,5 +393,6 @@ def test_bench_grid_prints_a_row_per_size():
     for row in rows:
         assert len(row) == 9
         ms, core_ms, sum_ms, ratio, vertices = (float(v) for v in row[1:6])
-        assert ms >= core_ms > 0 and sum_ms > 0 and ratio > 0 and vertices >= 4
+        # (ms and core ms come from separate runs: on a loaded machine either may be larger)
+        assert ms > 0 and core_ms > 0 and sum_ms > 0 and ratio > 0 and vertices >= 4
         assert all(int(v) >= 0 for v in row[6:])
